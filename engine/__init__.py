@@ -1,0 +1,7 @@
+"""RoSA engine core: messages, bus, clock, YAML behaviours, plugin host, loop.
+
+Nothing in this package imports a plugin; modalities arrive through the hooks in
+:mod:`rosa.engine.hookspecs`.
+"""
+
+__version__ = "0.1.0"

@@ -1,0 +1,426 @@
+"""Expressions in YAML: guards, conditions and computed arguments, never Python.
+
+Statechart guards (``guard:``), behaviour-tree conditions and computed action arguments are
+written in a small expression language over the names the loader makes available (the
+blackboard, the current event, the latest message of each modality)::
+
+    guard: attention.attentive and face.identity >= 0
+    guard: lower(speech.text) in ['yes', 'sure'] and not robot.busy
+    after: 2.5s
+
+Grammar, lowest precedence first (a comparison cannot be chained: ``a < b < c`` is an
+error, write ``a < b and b < c``)::
+
+    expr        := and ("or" and)*
+    and         := not ("and" not)*
+    not         := "not" not | comparison
+    comparison  := sum [("==" | "!=" | "<" | "<=" | ">" | ">=" | "in" | "not" "in") sum]
+    sum         := product (("+" | "-") product)*
+    product     := unary (("*" | "/" | "%") unary)*
+    unary       := "-" unary | postfix
+    postfix     := atom ("." NAME | "[" expr "]")*
+    atom        := NUMBER | DURATION | STRING | "true" | "false" | "null"
+                 | "[" [expr ("," expr)*] "]" | "(" expr ")"
+                 | FUNCTION "(" [expr ("," expr)*] ")" | NAME
+
+- Numbers: ``3``, ``-1``, ``0.25``, ``1e3``. Durations are numbers with a unit, written
+  together, and mean seconds: ``2.5s`` is 2.5, ``300ms`` is 0.3, ``1min`` is 60.0.
+- Strings: ``'single'`` or ``"double"`` quotes; escapes ``\\n \\t \\r \\0 \\\\ \\' \\"``.
+- ``true``/``false``/``null`` (also ``True``/``False``/``None``).
+- Names are letters, digits and ``_``, not starting with a digit. A name the loader did not
+  provide is ``null``.
+- ``a.b`` reads key ``b`` of a mapping or public attribute ``b`` of an object (a name
+  starting with ``_`` is refused); ``a[i]`` indexes a list or mapping. A missing key or
+  attribute, an index out of range and anything read from ``null`` give ``null``, so
+  ``face.identity`` is ``null`` when there is no face.
+- ``and``/``or`` stop early and give one of their operands, as in Python; ``not`` gives a bool.
+- ``< <= > >=`` are false when either side is ``null``; ``==``/``!=`` compare any values;
+  ``x in xs`` is false, and ``x not in xs`` true, when ``xs`` is ``null``.
+- ``+ - * / %`` and unary ``-`` give ``null`` when an operand is ``null``.
+- Functions: ``len abs min max round int float str bool any all lower upper`` (``lower``
+  and ``upper`` give ``null`` for ``null``), plus those registered by plugins.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+import re
+from collections.abc import Callable, Mapping
+from types import MappingProxyType
+from typing import Any, NamedTuple, NoReturn
+
+from .errors import ConfigError, RosaError, Where
+
+Scope = Mapping[str, Any]
+Fn = Callable[[Scope], Any]
+
+__all__ = ["BUILTINS", "Expr", "ExprError", "compile_expr", "parse_duration"]
+
+
+class ExprError(RosaError):
+    """An expression failed while it was evaluated (division by zero, a function raised)."""
+
+    def __init__(self, message: str, where: Where | None = None):
+        self.message = message
+        self.where = where
+        super().__init__(f"{where}: {message}" if where is not None else message)
+
+
+def _or_null(func: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    return lambda value: None if value is None else func(value)
+
+
+BUILTINS: Mapping[str, Callable[..., Any]] = MappingProxyType({
+    "len": len, "abs": abs, "min": min, "max": max, "round": round, "int": int,
+    "float": float, "str": str, "bool": bool, "any": any, "all": all,
+    "lower": _or_null(str.lower), "upper": _or_null(str.upper),
+})
+
+_UNITS = {"ms": 0.001, "s": 1.0, "min": 60.0}
+_NUMBER = r"(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?"
+_TOKEN = re.compile(
+    r"""(?P<str>'(?:[^'\\]|\\.)*'|"(?:[^"\\]|\\.)*")"""
+    rf"|(?P<num>{_NUMBER})(?P<unit>(?:ms|min|s)(?![A-Za-z0-9_]))?"
+    r"|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
+    r"|(?P<op>==|!=|<=|>=|[<>+\-*/%()\[\],.])",
+    re.DOTALL,
+)
+_DURATION = re.compile(rf"\s*({_NUMBER})\s*(ms|min|s)\s*")
+_UNESCAPE = re.compile(r"\\(.)", re.DOTALL)
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "0": "\0", "\\": "\\", "'": "'", '"': '"'}
+_HINTS = {"=": "'=='", "&": "'and'", "|": "'or'", "!": "'not' or '!='"}
+_CONSTANTS = {"true": True, "True": True, "false": False, "False": False,
+              "null": None, "None": None}
+_KEYWORDS = frozenset({"and", "or", "not", "in"})
+_COMPARE = {"==": operator.eq, "!=": operator.ne, "<": operator.lt, "<=": operator.le,
+            ">": operator.gt, ">=": operator.ge}
+_ARITH = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
+          "%": operator.mod}
+_SUM, _PRODUCT = frozenset("+-"), frozenset("*/%")
+
+
+class _Tok(NamedTuple):
+    kind: str  # "num", "str", "name", "op" or "end"
+    value: Any
+    col: int  # 0-based offset into the text
+    raw: str
+
+    def show(self) -> str:
+        if self.kind == "end":
+            return "end of expression"
+        return self.raw if self.kind == "str" else f"'{self.raw}'"
+
+
+def _describe(exc: BaseException) -> str:
+    return str(exc) or type(exc).__name__
+
+
+class Expr:
+    """A compiled expression: ``text`` as written, root ``names`` it reads, ``eval(scope)``."""
+
+    __slots__ = ("_fn", "names", "text", "where")
+
+    def __init__(self, text: str, names: frozenset[str], fn: Fn, where: Where | None):
+        self.text = text
+        self.names = names
+        self.where = where
+        self._fn = fn
+
+    def eval(self, scope: Scope) -> Any:
+        """Evaluate over ``scope``; a root name missing from it is ``None``."""
+        try:
+            return self._fn(scope)
+        except ExprError:
+            raise
+        except Exception as exc:
+            raise ExprError(f"in expression '{self.text}': {_describe(exc)}", self.where) from exc
+
+    def __repr__(self) -> str:
+        return f"Expr({self.text!r})"
+
+
+def compile_expr(text: str, where: Where | None = None,
+                 functions: Mapping[str, Callable[..., Any]] | None = None) -> Expr:
+    """Compile ``text``; ``functions`` (from plugins) extend and override :data:`BUILTINS`.
+
+    Raises :class:`ConfigError` at ``where`` for a syntax error, an unknown function or a
+    private attribute.
+    """
+    if not isinstance(text, str):
+        raise ConfigError(where or Where(), f"expected an expression as text, got {text!r}")
+    table = {**BUILTINS, **functions} if functions else BUILTINS
+    parser = _Parser(text, where, table)
+    fn = parser.parse()
+    return Expr(text, frozenset(parser.names), fn, where)
+
+
+def parse_duration(value: object, where: Where | None = None) -> float:
+    """Seconds from a number (seconds) or a string such as ``2.5s``, ``300ms``, ``1min``."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if math.isfinite(value) and value >= 0:
+            return float(value)
+    elif isinstance(value, str):
+        match = _DURATION.fullmatch(value)
+        if match:
+            return float(match[1]) * _UNITS[match[2]]
+    raise ConfigError(where or Where(), f"expected a duration such as 2.5s or 300ms, got {value!r}")
+
+
+# --- closures that the parser composes; each takes the scope and returns a value ---------
+
+
+def _const(value: Any) -> Fn:
+    return lambda s: value
+
+
+def _name(name: str) -> Fn:
+    return lambda s: s.get(name)
+
+
+def _attribute(inner: Fn, name: str) -> Fn:
+    def fn(s: Scope) -> Any:
+        obj = inner(s)
+        if obj is None:
+            return None
+        if isinstance(obj, (dict, Mapping)):  # dict first: a quick check for the usual case
+            return obj.get(name)
+        return getattr(obj, name, None)
+    return fn
+
+
+def _index(inner: Fn, key: Fn) -> Fn:
+    def fn(s: Scope) -> Any:
+        obj, k = inner(s), key(s)
+        if obj is None or k is None:
+            return None
+        if isinstance(obj, (dict, Mapping)):
+            return obj.get(k)
+        try:
+            return obj[k]
+        except (IndexError, KeyError):
+            return None
+    return fn
+
+
+def _call(name: str, func: Callable[..., Any], args: list[Fn], prefix: str,
+          where: Where | None) -> Fn:
+    def fn(s: Scope) -> Any:
+        values = [a(s) for a in args]
+        try:
+            return func(*values)
+        except Exception as exc:
+            raise ExprError(f"{prefix}{name}() failed: {_describe(exc)}", where) from exc
+    return fn
+
+
+def _unary(op: str, inner: Fn) -> Fn:
+    if op == "not":
+        return lambda s: not inner(s)
+    def negate(s: Scope) -> Any:
+        v = inner(s)
+        return None if v is None else -v
+    return negate
+
+
+def _binary(op: str, left: Fn, right: Fn) -> Fn:
+    """The closure for ``left op right``, with the null rules of the module docstring."""
+    if op == "or":
+        return lambda s: left(s) or right(s)
+    if op == "and":
+        return lambda s: left(s) and right(s)
+    if op in ("in", "not in"):
+        negated = op == "not in"
+        def member(s: Scope) -> bool:
+            item, box = left(s), right(s)
+            return negated if box is None else (item in box) is not negated
+        return member
+    if op in ("==", "!="):
+        eq = _COMPARE[op]
+        return lambda s: eq(left(s), right(s))
+    if op in _COMPARE:
+        order = _COMPARE[op]
+        def ordered(s: Scope) -> Any:
+            a, b = left(s), right(s)
+            return a is not None and b is not None and order(a, b)
+        return ordered
+    arith = _ARITH[op]
+    def arithmetic(s: Scope) -> Any:
+        a, b = left(s), right(s)
+        return None if a is None or b is None else arith(a, b)
+    return arithmetic
+
+
+# --- tokenizer and recursive-descent parser -----------------------------------------------
+
+
+class _Parser:
+    """Splits the text into tokens when made; ``parse()`` turns them into one closure."""
+
+    def __init__(self, text: str, where: Where | None, functions: Mapping[str, Callable]):
+        self.text, self.where, self.functions = text, where, functions
+        self.prefix = f"in expression '{text}': "
+        self.names: set[str] = set()
+        self.tokens = self.tokenize()
+        self.pos = 0
+
+    def fail(self, expected: str, col: int, found: str) -> NoReturn:
+        raise ConfigError(self.where or Where(),
+                          f"{self.prefix}expected {expected} at column {col + 1}, found {found}")
+
+    def fail_at(self, expected: str, tok: _Tok) -> NoReturn:
+        self.fail(expected, tok.col, tok.show())
+
+    def tokenize(self) -> list[_Tok]:
+        text, tokens, i = self.text, [], 0
+        while i < len(text):
+            if text[i].isspace():
+                i += 1
+                continue
+            m = _TOKEN.match(text, i)
+            if m is None:
+                if text[i] in "'\"":
+                    self.fail(f"a closing {text[i]!r}", len(text), "end of expression")
+                self.fail(_HINTS.get(text[i], "a value or an operator"), i, repr(text[i]))
+            if m["str"] is not None:
+                value = _UNESCAPE.sub(lambda e, at=i: self.escape(e, at), m["str"][1:-1])
+                tokens.append(_Tok("str", value, i, m[0]))
+            elif m["num"] is not None:
+                num, unit = m["num"], m["unit"]
+                value = float(num) * _UNITS[unit] if unit else (
+                    float(num) if any(c in num for c in ".eE") else int(num))
+                tokens.append(_Tok("num", value, i, m[0]))
+            else:
+                tokens.append(_Tok("op" if m["name"] is None else "name", m[0], i, m[0]))
+            i = m.end()
+        tokens.append(_Tok("end", None, len(text), ""))
+        return tokens
+
+    def escape(self, esc: re.Match[str], start: int) -> str:
+        if esc[1] not in _ESCAPES:
+            self.fail(r"an escape such as \n, \\ or \'", start + 1 + esc.start(), f"'{esc[0]}'")
+        return _ESCAPES[esc[1]]
+
+    def peek(self) -> _Tok:
+        return self.tokens[self.pos]
+
+    def take(self) -> _Tok:
+        self.pos += 1
+        return self.tokens[self.pos - 1]
+
+    def accept(self, kind: str, value: str) -> bool:
+        tok = self.tokens[self.pos]
+        if tok.kind == kind and tok.value == value:
+            self.pos += 1
+            return True
+        return False
+
+    def expect(self, op: str, expected: str = "") -> None:
+        if not self.accept("op", op):
+            self.fail_at(expected or f"'{op}'", self.peek())
+
+    def parse(self) -> Fn:
+        fn = self.or_()
+        if self.peek().kind != "end":
+            self.fail_at("an operator or end of expression", self.peek())
+        return fn
+
+    def or_(self) -> Fn:
+        left = self.and_()
+        while self.accept("name", "or"):
+            left = _binary("or", left, self.and_())
+        return left
+
+    def and_(self) -> Fn:
+        left = self.not_()
+        while self.accept("name", "and"):
+            left = _binary("and", left, self.not_())
+        return left
+
+    def not_(self) -> Fn:
+        if self.accept("name", "not"):
+            return _unary("not", self.not_())
+        return self.comparison()
+
+    def comparison_op(self) -> str | None:
+        tok, after = self.peek(), self.tokens[min(self.pos + 1, len(self.tokens) - 1)]
+        if tok.kind == "op" and tok.value in _COMPARE or tok[:2] == ("name", "in"):
+            self.pos += 1
+            return tok.value
+        if tok[:2] == ("name", "not") and after[:2] == ("name", "in"):
+            self.pos += 2
+            return "not in"
+        return None
+
+    def comparison(self) -> Fn:
+        left = self.arith(_SUM, self.product)
+        op = self.comparison_op()
+        if op is None:
+            return left
+        right = self.arith(_SUM, self.product)
+        tok = self.peek()
+        if self.comparison_op() is not None:
+            self.fail_at("'and' or 'or' (comparisons cannot be chained)", tok)
+        return _binary(op, left, right)
+
+    def product(self) -> Fn:
+        return self.arith(_PRODUCT, self.unary)
+
+    def arith(self, ops: frozenset[str], operand: Callable[[], Fn]) -> Fn:
+        left = operand()
+        while (tok := self.peek()).kind == "op" and tok.value in ops:
+            self.pos += 1
+            left = _binary(tok.value, left, operand())
+        return left
+
+    def unary(self) -> Fn:
+        if self.accept("op", "-"):
+            return _unary("-", self.unary())
+        fn = self.atom()
+        while True:  # postfix: attribute and index
+            if self.accept("op", "."):
+                tok = self.take()
+                if tok.kind != "name":
+                    self.fail_at("an attribute name", tok)
+                if tok.value.startswith("_"):
+                    self.fail_at("a public attribute name (not starting with '_')", tok)
+                fn = _attribute(fn, tok.value)
+            elif self.accept("op", "["):
+                key = self.or_()
+                self.expect("]")
+                fn = _index(fn, key)
+            else:
+                return fn
+
+    def items(self, close: str) -> list[Fn]:
+        """Comma-separated expressions up to ``close``; a trailing comma is allowed."""
+        items: list[Fn] = []
+        while not self.accept("op", close):
+            items.append(self.or_())
+            if not self.accept("op", ","):
+                self.expect(close, f"',' or '{close}'")
+                break
+        return items
+
+    def atom(self) -> Fn:
+        tok = self.take()
+        if tok.kind in ("num", "str"):
+            return _const(tok.value)
+        if tok.kind == "name" and tok.value not in _KEYWORDS:
+            if tok.value in _CONSTANTS:
+                return _const(_CONSTANTS[tok.value])
+            if not self.accept("op", "("):
+                self.names.add(tok.value)
+                return _name(tok.value)
+            func = self.functions.get(tok.value)
+            if func is None:
+                self.fail_at(f"a function ({', '.join(sorted(self.functions))})", tok)
+            return _call(tok.value, func, self.items(")"), self.prefix, self.where)
+        if tok[:2] == ("op", "("):
+            fn = self.or_()
+            self.expect(")")
+            return fn
+        if tok[:2] == ("op", "["):
+            items = self.items("]")
+            return lambda s: [f(s) for f in items]
+        self.fail_at("a value", tok)

@@ -1,0 +1,222 @@
+"""The workstation loop: drain the bus, raise chart events, tick trees, let plugins tick.
+
+One loop per workstation at a fixed rate (30 Hz by default).  Each tick, in order:
+
+1. every pending bus message is stored on the blackboard under its topic, traced, and sent
+   to the charts as an event (run to completion: events raised by the actions it caused are
+   handled before the next message);
+2. due chart timeouts fire;
+3. the active trees tick (``run_trees`` always; a chart state's tree while it is active),
+   status changes are traced and a root that finishes raises ``TREE.success``/``.failure``;
+4. plugins' ``rosa_tick`` runs.
+
+The loop reads one clock.  On a :class:`SimClock` a run is as fast as the machine allows.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import py_trees
+from py_trees.common import Status
+
+from .errors import RosaError
+from .plugins import PluginContext
+from .statechart import Chart, ChartSpec
+from .trees import TreeSpec
+from .workstation import Loaded
+
+MAX_EVENTS_PER_MESSAGE = 1000
+
+
+class TreeRunner:
+    """One tree of a workstation, ticked while active, tracing each node's status changes."""
+
+    def __init__(self, spec: TreeSpec, engine: "Engine") -> None:
+        self.spec = spec
+        self.engine = engine
+        self.root: py_trees.behaviour.Behaviour = spec.build(engine.runtime, engine.loaded.registry)
+        self.nodes = list(self.root.iterate())
+        self.statuses = [Status.INVALID] * len(self.nodes)
+        self.users = 0  # how many reasons it has to run (run_trees, active chart states)
+        self.source = f"tree:{spec.name}"
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    def tick(self) -> None:
+        try:
+            self.root.tick_once()
+        except RosaError as exc:
+            self.engine.runtime.trace.emit("error", self.source, message=str(exc))
+            self.root.stop(Status.FAILURE)
+        self._trace()
+
+    def reset(self) -> None:
+        if self.root.status != Status.INVALID:
+            self.root.stop(Status.INVALID)
+        self._trace(results=False)
+
+    def _trace(self, results: bool = True) -> None:
+        trace = self.engine.runtime.trace
+        for i, node in enumerate(self.nodes):
+            status = node.status
+            if status is not self.statuses[i]:
+                previous = self.statuses[i]
+                self.statuses[i] = status
+                if trace.active:
+                    trace.emit("tree", self.source, node=node.name, status=status.name)
+                if i == 0 and results and status in (Status.SUCCESS, Status.FAILURE) \
+                        and previous is not status:
+                    self.engine.runtime.raise_event(f"{self.name}.{status.name.lower()}")
+
+
+class Engine:
+    """A running workstation built from a :class:`Loaded` one."""
+
+    def __init__(self, loaded: Loaded) -> None:
+        self.loaded = loaded
+        self.runtime = loaded.runtime
+        self.clock = loaded.runtime.clock
+        self.host = loaded.host
+        self.period = 1.0 / loaded.rate
+        self.ticks = 0
+        self.trees: dict[str, TreeRunner] = {n: TreeRunner(s, self) for n, s in loaded.trees.items()}
+        self.charts: list[Chart] = [self._chart(s) for s in loaded.charts]
+        self._listeners: dict[str, list[Chart]] = {}
+        self._index()
+        for name in loaded.run_trees:
+            self.trees[name].users += 1
+        self.runtime.bus.subscribe("*", self._on_message)
+        for name, result in self.host.call_each("rosa_subscriptions"):
+            for topic in result or []:
+                self.runtime.bus.subscribe(topic, self.host.deliverer(name))
+        self.runtime.blackboard.on_change(
+            lambda key, value: self.runtime.trace.emit("blackboard", key, value=value))
+        self.started = False
+        self.extra_tick: list[Any] = []   # callables run at the end of each tick (hot reload)
+
+    def _chart(self, spec: ChartSpec) -> Chart:
+        return Chart(spec, self.runtime, on_tree=self._tree_use)
+
+    def _index(self) -> None:
+        self._listeners = {}
+        for chart in self.charts:
+            for event in chart.spec.events:
+                self._listeners.setdefault(event, []).append(chart)
+
+    def _tree_use(self, name: str, active: bool) -> None:
+        runner = self.trees[name]
+        runner.users += 1 if active else -1
+        if runner.users <= 0:
+            runner.users = 0
+            runner.reset()
+
+    # -- lifecycle --------------------------------------------------------------------
+    def start(self) -> None:
+        if self.started:
+            return
+        self.started = True
+        for name in self.host.plugins:
+            if self.host.implements(name, "rosa_start"):
+                for impl in self.host._impls("rosa_start", only=name):
+                    try:
+                        impl.function(*[{"context": PluginContext(name, self.runtime)}[a]
+                                        for a in impl.argnames])
+                    except Exception as exc:
+                        self.host.fail(name, "rosa_start", exc)
+        for chart in self.charts:
+            chart.start()
+        self._process_events()
+
+    def stop(self) -> None:
+        if not self.started:
+            return
+        for chart in self.charts:
+            chart.stop()
+        self.host.call_each("rosa_stop")
+        self.started = False
+
+    # -- the tick ---------------------------------------------------------------------
+    def _on_message(self, topic: str, message: Any) -> None:
+        runtime = self.runtime
+        runtime.blackboard.put_quiet(topic, message)
+        if runtime.trace.active:
+            runtime.trace.emit("message", topic, message=message)
+        for chart in self._listeners.get(topic, ()):
+            self._send(chart, topic, message)
+        self._process_events()
+
+    def _send(self, chart: Chart, event: str, data: Any) -> None:
+        try:
+            chart.send(event, data)
+        except RosaError as exc:
+            self.runtime.trace.emit("error", chart.source, message=f"event {event}: {exc}")
+
+    def _process_events(self) -> None:
+        events = self.runtime.events
+        handled = 0
+        while events:
+            name, data = events.popleft()
+            handled += 1
+            if handled > MAX_EVENTS_PER_MESSAGE:
+                events.clear()
+                self.runtime.trace.emit("error", "engine", message=(
+                    f"more than {MAX_EVENTS_PER_MESSAGE} events raised in one step: "
+                    "a loop of raise actions? the rest were dropped"))
+                return
+            listeners = self._listeners.get(name, ())
+            if not listeners and self.runtime.trace.active:
+                self.runtime.trace.emit("event", "engine", event=name, consumed=False)
+            for chart in listeners:
+                self._send(chart, name, data)
+
+    def tick(self) -> None:
+        if not self.started:
+            self.start()
+        now = self.clock.now()
+        self.runtime.bus.drain()
+        for chart in self.charts:
+            try:
+                chart.tick(now)
+            except RosaError as exc:
+                self.runtime.trace.emit("error", chart.source, message=str(exc))
+            self._process_events()
+        for runner in self.trees.values():
+            if runner.users > 0:
+                runner.tick()
+        self._process_events()
+        self.host.call_each("rosa_tick", now=now)
+        for hook in self.extra_tick:
+            hook()
+        self.ticks += 1
+
+    def run(self, until: float | None = None, max_ticks: int | None = None,
+            before_tick: Any = None, stop: bool = True) -> None:
+        """Tick at the loop rate on the workstation clock until ``until`` or ``max_ticks``."""
+        self.start()
+        t0 = self.clock.now()
+        k = 0
+        try:
+            while max_ticks is None or k < max_ticks:
+                # tick k falls at t0 + k/rate: computed, not accumulated, so that simulated
+                # times stay exact and traces stay identical from run to run
+                next_t = round(t0 + k * self.period, 9)
+                if until is not None and next_t > until + 1e-9:
+                    break
+                self.clock.sleep_until(next_t)
+                if before_tick is not None:
+                    before_tick(self.clock.now())
+                self.tick()
+                k += 1
+        finally:
+            if stop:
+                self.stop()
+
+    # -- what the view and the checks read ---------------------------------------------
+    def chart(self, name: str) -> Chart | None:
+        return next((c for c in self.charts if c.spec.name == name), None)
+
+    def states(self) -> dict[str, str]:
+        return {c.spec.name: c.state for c in self.charts}

@@ -1,0 +1,96 @@
+"""What behaviours and actions touch while a workstation runs, and the name registry the
+loaders resolve against.
+
+:class:`Registry` is filled from the plugins' hooks before any behaviour file is read, so
+that every action, condition, node type, topic and blackboard key named in YAML is resolved
+when the file is loaded, never when first used.  :class:`Runtime` is the live side: clock,
+bus, trace, blackboard and the queue of internal events raised by actions.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from .blackboard import Blackboard, Scope
+from .bus import Bus
+from .clock import Clock
+from .trace import Trace
+
+# Names every expression may use besides blackboard keys and topics.
+SCOPE_NAMES = frozenset({"event", "now", "state"})
+
+
+@dataclass
+class Registry:
+    """Everything a behaviour file may name, with the plugin that contributed it."""
+
+    actions: dict[str, Any] = field(default_factory=dict)      # name -> ActionSpec
+    functions: dict[str, Callable[..., Any]] = field(default_factory=dict)
+    nodes: dict[str, Any] = field(default_factory=dict)        # node type -> NodeSpec
+    topics: dict[str, type] = field(default_factory=dict)
+    blackboard: dict[str, Any] = field(default_factory=dict)   # key -> initial value
+    owners: dict[str, str] = field(default_factory=dict)       # "action:say" -> plugin
+
+    def scope_names(self) -> frozenset[str]:
+        return SCOPE_NAMES | frozenset(self.blackboard) | frozenset(self.topics)
+
+
+class Runtime:
+    """The live state of one workstation's session, shared by its charts and trees."""
+
+    def __init__(self, name: str, clock: Clock, bus: Bus, trace: Trace, blackboard: Blackboard,
+                 registry: Registry) -> None:
+        self.name = name
+        self.clock = clock
+        self.bus = bus
+        self.trace = trace
+        self.blackboard = blackboard
+        self.registry = registry
+        self.events: deque[tuple[str, Any]] = deque()
+        self.failed_plugins: set[str] = set()
+        # Set by the host: called with (plugin name, hook, exception) when a plugin's code
+        # raises inside an action or node.
+        self.on_plugin_error: Callable[[str, str, BaseException], None] | None = None
+
+    def now(self) -> float:
+        return self.clock.now()
+
+    def scope(self, event: Any = None, state: str = "") -> Scope:
+        return Scope(self.blackboard, {"event": event, "now": self.clock.now(), "state": state})
+
+    def raise_event(self, name: str, data: Any = None) -> None:
+        """Queue an internal event for every chart; delivered on this or the next tick."""
+        self.events.append((name, data))
+
+    def publish(self, topic: str, message: Any) -> None:
+        self.bus.publish(topic, message)
+
+
+@dataclass
+class ActionContext:
+    """Handed to every action function: where it runs and what triggered it."""
+
+    runtime: Runtime
+    source: str           # "chart:session" or "tree:fusion"
+    event: Any = None     # the message or data of the event that ran the action
+    state: str = ""
+
+    @property
+    def blackboard(self) -> Blackboard:
+        return self.runtime.blackboard
+
+    @property
+    def now(self) -> float:
+        return self.runtime.clock.now()
+
+    def publish(self, topic: str, message: Any) -> None:
+        self.runtime.publish(topic, message)
+
+    def raise_event(self, name: str, data: Any = None) -> None:
+        self.runtime.raise_event(name, data)
+
+    def log(self, text: str) -> None:
+        self.runtime.trace.emit("log", self.source, text=text)

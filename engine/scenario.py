@@ -1,0 +1,302 @@
+"""Scenario files: timed messages to publish and expectations to check.
+
+::
+
+    scenario: a known user signs in
+    duration: 8s
+    steps:
+      - {at: 0.5s, every: 0.1s, until: 6s, topic: attention,
+         message: {person_id: 1, score: 0.9, attentive: true}}
+      - {at: 1s, topic: face, message: {box: [0, 0, 10, 10], identity: 3, ...}}
+      - {at: 2s, event: wake}
+    expect:
+      - {at: 1.5s, state: {session: signed_in}}
+      - state: {session: signed_in.ready}
+        blackboard: {user: 3}
+        published: {topic: say, match: {text: "Hello"}}
+
+Messages are built and checked when the file is loaded.  ``rosa-engine WS --scenario FILE``
+runs it on a simulated clock as fast as the machine allows and exits non-zero when an
+expectation fails, printing what differed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import ConfigError, MessageError, Where
+from .expr import parse_duration
+from .loop import Engine
+from .runtime import Registry
+from .schema import Validator, suggest
+from .schemas import SCENARIO
+from .yamlfile import YDict, line_of, read_yaml
+
+TAIL = 2.0  # seconds run after the last step when no duration is given
+
+
+@dataclass(frozen=True)
+class Step:
+    t: float
+    topic: str | None
+    message: Any
+    event: str | None
+    where: Where
+
+
+@dataclass
+class Expectation:
+    at: float | None
+    checks: dict
+    where: Where
+
+
+@dataclass
+class Scenario:
+    name: str
+    file: str
+    duration: float
+    steps: list[Step]
+    expectations: list[Expectation] = field(default_factory=list)
+
+
+def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Scenario:
+    data = read_yaml(path)
+    root = Where(str(path), getattr(data, "line", 1))
+    Validator(SCENARIO).validate(data, root)
+    steps: list[Step] = []
+    sw = root.child("steps", data.line_of("steps"))
+    for i, raw in enumerate(data["steps"]):
+        at = sw.child(i, data["steps"].line_of(i))
+        steps.extend(_steps(raw, at, registry, events))
+    steps.sort(key=lambda s: s.t)  # stable: same-time steps keep file order
+    expectations = []
+    ew = root.child("expect", line_of(data, "expect", root.line))
+    for i, raw in enumerate(data.get("expect") or []):
+        at = ew.child(i, data["expect"].line_of(i))
+        t = parse_duration(raw["at"], at.child("at")) if "at" in raw else None
+        checks = {k: v for k, v in raw.items() if k != "at"}
+        _check_expectation(checks, at, registry)
+        expectations.append(Expectation(t, checks, at))
+    last = max([s.t for s in steps] + [e.at or 0.0 for e in expectations] + [0.0])
+    duration = (parse_duration(data["duration"], root.child("duration", data.line_of("duration")))
+                if "duration" in data else last + TAIL)
+    return Scenario(data["scenario"], str(path), duration, steps, expectations)
+
+
+def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[Step]:
+    t0 = parse_duration(raw["at"], at.child("at", raw.line_of("at")))
+    if ("topic" in raw) == ("event" in raw):
+        raise ConfigError(at, "a step publishes a message (topic, message) or raises an event "
+                              "(event), exactly one of them")
+    if "event" in raw:
+        if raw["event"] not in events:
+            known = sorted(events)
+            raise ConfigError(at.child("event", raw.line_of("event")),
+                              f"unknown event '{raw['event']}'{suggest(raw['event'], known)}; "
+                              f"the workstation knows: {', '.join(known)}")
+        message, topic = None, None
+    else:
+        topic = raw["topic"]
+        tw = at.child("topic", raw.line_of("topic"))
+        if topic not in registry.topics:
+            known = sorted(registry.topics)
+            raise ConfigError(tw, f"unknown topic '{topic}'{suggest(topic, known)}; "
+                                  f"expected one of: {', '.join(known)}")
+        mw = at.child("message", line_of(raw, "message", at.line))
+        try:
+            message = registry.topics[topic].from_dict(dict(raw.get("message") or {}))
+        except MessageError as exc:
+            raise ConfigError(mw, str(exc)) from None
+    times = [t0]
+    if "every" in raw:
+        every = parse_duration(raw["every"], at.child("every", raw.line_of("every")))
+        if every <= 0:
+            raise ConfigError(at.child("every", raw.line_of("every")), "expected a positive duration")
+        if "until" not in raw:
+            raise ConfigError(at, "a step with 'every' needs 'until'")
+        until = parse_duration(raw["until"], at.child("until", raw.line_of("until")))
+        n = int((until - t0) / every + 1e-9)
+        times = [t0 + k * every for k in range(n + 1)]
+    elif "until" in raw:
+        raise ConfigError(at.child("until", raw.line_of("until")), "'until' goes with 'every'")
+    return [Step(t, topic, message, raw.get("event"), at) for t in times]
+
+
+def _check_expectation(checks: dict, at: Where, registry: Registry) -> None:
+    for key in checks.get("blackboard") or {}:
+        root = str(key).split(".")[0]
+        if root not in registry.blackboard and root not in registry.topics:
+            known = sorted(set(registry.blackboard) | set(registry.topics))
+            raise ConfigError(at.child("blackboard").child(str(key)),
+                              f"unknown blackboard key '{root}'{suggest(root, known)}")
+    published = checks.get("published")
+    if published and published["topic"] not in registry.topics:
+        raise ConfigError(at.child("published").child("topic"),
+                          f"unknown topic '{published['topic']}'")
+
+
+# -- running ------------------------------------------------------------------------
+
+@dataclass
+class Outcome:
+    ok: bool
+    message: str
+
+
+class Player:
+    """Publishes a scenario's steps when the workstation clock reaches them."""
+
+    def __init__(self, scenario: Scenario, engine: Engine) -> None:
+        self.scenario = scenario
+        self.engine = engine
+        self.index = 0
+
+    def __call__(self, now: float) -> None:
+        steps = self.scenario.steps
+        runtime = self.engine.runtime
+        while self.index < len(steps) and steps[self.index].t <= now + 1e-9:
+            step = steps[self.index]
+            self.index += 1
+            if step.topic is not None:
+                message = step.message
+                # A scripted message carries the time it is published at, as a live
+                # sensor's would, unless the step gives one.
+                if getattr(message, "timestamp", None) == 0.0:
+                    message = dataclasses.replace(message, timestamp=step.t)
+                runtime.bus.publish(step.topic, message)
+            else:
+                runtime.raise_event(step.event)
+
+    @property
+    def done(self) -> bool:
+        return self.index >= len(self.scenario.steps)
+
+
+class Checker:
+    """Checks a scenario's expectations against the running engine and what it published."""
+
+    def __init__(self, scenario: Scenario, engine: Engine) -> None:
+        self.scenario = scenario
+        self.engine = engine
+        self.published: list[tuple[str, Any]] = []
+        self.entered: dict[str, list[str]] = {}
+        self.outcomes: list[Outcome] = []
+        self._pending = sorted((e for e in scenario.expectations if e.at is not None),
+                               key=lambda e: e.at)
+        engine.runtime.bus.subscribe("*", lambda topic, msg: self.published.append((topic, msg)))
+        engine.runtime.trace.listen(self._listen)
+
+    def _listen(self, event: Any) -> None:
+        if event.kind == "enter":
+            self.entered.setdefault(event.source.removeprefix("chart:"), []).append(event.data["state"])
+
+    def __call__(self, now: float) -> None:
+        while self._pending and self._pending[0].at <= now + 1e-9:
+            self._check(self._pending.pop(0), now)
+
+    def finish(self) -> list[Outcome]:
+        now = self.engine.clock.now()
+        for e in self._pending:
+            self._check(e, now)
+        for e in self.scenario.expectations:
+            if e.at is None:
+                self._check(e, now)
+        return self.outcomes
+
+    def _check(self, e: Expectation, now: float) -> None:
+        engine = self.engine
+        for kind, body in e.checks.items():
+            for ok, what in getattr(self, f"_{kind}")(body):
+                message = f"at {now:.2f}s: {what}"
+                self.outcomes.append(Outcome(ok, message if ok else f"{e.where}: {message}"))
+                engine.runtime.trace.emit("expect", self.scenario.name, ok=ok, message=what)
+
+    def _state(self, body: dict):
+        states = self.engine.states()
+        for chart, want in body.items():
+            got = states.get(chart)
+            ok = got is not None and (got == want or got.startswith(want + "."))
+            yield ok, f"state of {chart}: expected {want}, got {got}"
+
+    def _not_state(self, body: dict):
+        states = self.engine.states()
+        for chart, want in body.items():
+            got = states.get(chart) or ""
+            ok = not (got == want or got.startswith(want + "."))
+            yield ok, f"state of {chart}: expected not {want}, got {got}"
+
+    def _blackboard(self, body: dict):
+        bb = self.engine.runtime.blackboard
+        for key, want in body.items():
+            root, *rest = str(key).split(".")
+            got = bb.get(root)
+            for part in rest:
+                got = got.get(part) if isinstance(got, dict) else getattr(got, part, None)
+            got = _plain(got)
+            yield got == want, f"blackboard {key}: expected {want!r}, got {got!r}"
+
+    def _published(self, body: dict):
+        topic, match = body["topic"], body.get("match") or {}
+        hits = [m for t, m in self.published if t == topic and _matches(m, match)]
+        if "count" in body:
+            yield len(hits) == body["count"], (f"published on {topic} matching {dict(match)}: "
+                                               f"expected {body['count']}, got {len(hits)}")
+        else:
+            seen = [m.to_dict() for t, m in self.published if t == topic][-3:]
+            yield bool(hits), (f"published on {topic} matching {dict(match)}: "
+                               f"{len(hits)} found" + ("" if hits else f"; last seen: {seen}"))
+
+    def _entered(self, body: dict):
+        for chart, want in body.items():
+            got = self.entered.get(chart, [])
+            it = iter(got)
+            ok = all(any(s == w or s.startswith(w + ".") for s in it) for w in want)
+            yield ok, f"states of {chart} entered in order {list(want)}: got {got}"
+
+    def _tree(self, body: dict):
+        for name, want in body.items():
+            runner = self.engine.trees.get(name)
+            got = runner.root.status.name if runner else None
+            yield got == want, f"tree {name}: expected {want}, got {got}"
+
+
+def _plain(value: Any) -> Any:
+    to_dict = getattr(value, "to_dict", None)
+    if callable(to_dict):
+        d = to_dict()
+        d.pop("type", None)
+        return d
+    if isinstance(value, tuple):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _matches(message: Any, match: dict) -> bool:
+    return _fits(message.to_dict(), match)
+
+
+def _fits(got: Any, want: Any) -> bool:
+    """``want`` is a subset of ``got``: mappings by key, strings case-insensitively contained."""
+    if isinstance(want, dict):
+        return isinstance(got, dict) and all(_fits(got.get(k), v) for k, v in want.items())
+    if isinstance(want, list):
+        return (isinstance(got, (list, tuple)) and len(got) == len(want)
+                and all(_fits(g, w) for g, w in zip(got, want)))
+    if isinstance(want, str) and isinstance(got, str):
+        return want.lower() in got.lower()
+    return got == want
+
+
+def run_scenario(engine: Engine, scenario: Scenario) -> list[Outcome]:
+    """Run ``scenario`` to its end on the engine's (simulated) clock; return every outcome."""
+    player = Player(scenario, engine)
+    checker = Checker(scenario, engine)
+    engine.extra_tick.append(lambda: checker(engine.clock.now()))
+    engine.run(until=scenario.duration, before_tick=player, stop=False)
+    outcomes = checker.finish()
+    engine.stop()
+    return outcomes

@@ -1,0 +1,302 @@
+"""Loading a workstation file: plugins with their config, topics, blackboard, behaviours.
+
+Loading runs in two stages, as in sismic: each file's shape is checked against its schema
+(:mod:`rosa.engine.schemas`), then every reference is resolved — plugin, config, topic,
+blackboard key, action, node type, state, tree and event — so that a workstation that loads
+cannot fail later on a name.  Errors are collected per file and reported together.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .blackboard import Blackboard
+from .builtins import CORE, CorePlugin
+from .bus import Bus
+from .clock import Clock
+from .errors import ConfigError, ConfigErrors, PluginError, RosaError, Where
+from .messages import MESSAGE_TYPES
+from .plugins import PluginContext, PluginHost, resolve_plugin
+from .runtime import Registry, Runtime
+from .schema import Validator, suggest
+from .schemas import WORKSTATION
+from .statechart import ChartSpec, load_chart
+from .trace import Trace
+from .trees import TreeSpec, load_tree
+from .yamlfile import YDict, YList, line_of, read_yaml
+
+DEFAULT_RATE = 30.0
+TREE_RESULTS = ("success", "failure")
+
+
+@dataclass
+class PluginEntry:
+    name: str
+    use: str
+    config: dict
+    where: Where
+    raw: Any = None
+
+
+@dataclass
+class Loaded:
+    """Everything a running workstation is made of; built by :func:`load_workstation`."""
+
+    name: str
+    file: Path
+    data: YDict
+    rate: float
+    runtime: Runtime
+    host: PluginHost
+    registry: Registry
+    entries: list[PluginEntry]
+    charts: list[ChartSpec] = field(default_factory=list)
+    trees: dict[str, TreeSpec] = field(default_factory=dict)
+    run_trees: list[str] = field(default_factory=list)
+    sources: list[Path] = field(default_factory=list)
+    trace_options: dict = field(default_factory=dict)
+
+    def behaviour_files(self) -> list[Path]:
+        return [Path(c.file) for c in self.charts] + [Path(t.file) for t in self.trees.values()]
+
+    @property
+    def raised_events(self) -> set[str]:
+        return raised_events(self)
+
+    def known_events(self) -> set[str]:
+        return known_events(self.registry, self.trees, raised_events(self))
+
+
+def _where(data: Any, key: Any, parent: Where) -> Where:
+    return parent.child(key if isinstance(key, int) else str(key), line_of(data, key, parent.line))
+
+
+def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None) -> Loaded:
+    """Read ``path`` and everything it names; raise ConfigError(s) naming file and line."""
+    path = Path(path)
+    data = read_yaml(path)
+    root = Where(str(path), getattr(data, "line", 1))
+    Validator(WORKSTATION).validate(data, root)
+
+    trace = trace or Trace(clock.now)
+    bus = Bus()
+    registry = Registry()
+    blackboard = Blackboard()
+    runtime = Runtime(data["workstation"], clock, bus, trace, blackboard, registry)
+    host = PluginHost(trace)
+    runtime.on_plugin_error = host.fail
+    runtime.failed_plugins = host.failed
+
+    entries = _plugins(data, root, host)
+    _declarations(data, root, host, registry, bus, blackboard, entries, runtime)
+
+    loaded = Loaded(
+        name=data["workstation"], file=path, data=data, rate=float(data.get("rate", DEFAULT_RATE)),
+        runtime=runtime, host=host, registry=registry, entries=entries,
+        trace_options=dict(data.get("trace") or {}),
+    )
+    _behaviours(loaded, root)
+    for i, src in enumerate(data.get("sources") or []):
+        file = (path.parent / src["scenario"]).resolve()
+        if not file.exists():
+            raise ConfigError(_where(data["sources"], i, root.child("sources", data.line_of("sources"))),
+                              f"scenario file not found: {file}")
+        loaded.sources.append(file)
+    return loaded
+
+
+def _plugins(data: YDict, root: Where, host: PluginHost) -> list[PluginEntry]:
+    host.add(CORE, CorePlugin())
+    entries: list[PluginEntry] = []
+    items = data.get("plugins") or YList()
+    pw = root.child("plugins", line_of(data, "plugins", root.line))
+    for i, item in enumerate(items):
+        at = _where(items, i, pw)
+        if item.get("enabled", True) is False:
+            continue
+        use = item["use"]
+        uw = _where(item, "use", at)
+        name = item.get("name") or use.split(":")[-1].split(".")[-1].lower()
+        try:
+            factory = resolve_plugin(use)
+        except PluginError as exc:
+            raise ConfigError(uw, str(exc)) from None
+        try:
+            plugin = factory()
+        except Exception as exc:
+            raise ConfigError(uw, f"plugin '{use}' could not be created: "
+                                  f"{type(exc).__name__}: {exc}") from None
+        try:
+            host.add(name, plugin)
+        except PluginError as exc:
+            raise ConfigError(at, str(exc)) from None
+        entries.append(PluginEntry(name, use, dict(item.get("config") or {}), at, item))
+    try:
+        host.check()
+    except PluginError as exc:
+        raise ConfigError(pw, str(exc)) from None
+    return entries
+
+
+def _collect(host: PluginHost, hook: str, kind: str, into: dict, owners: dict, where: Where) -> None:
+    for name in host.plugins:
+        try:
+            results = host.call_strict(name, hook)
+        except PluginError as exc:
+            raise ConfigError(where, str(exc)) from None
+        for result in results:
+            for key, value in (result or {}).items():
+                owner = owners.get(f"{kind}:{key}")
+                if owner is not None and owner != name:
+                    raise ConfigError(where, f"{kind} '{key}' is offered by two plugins: "
+                                             f"'{owner}' and '{name}'")
+                into[key] = value
+                owners[f"{kind}:{key}"] = name
+
+
+def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry, bus: Bus,
+                  blackboard: Blackboard, entries: list[PluginEntry], runtime: Runtime) -> None:
+    pw = root.child("plugins", line_of(data, "plugins", root.line))
+    # per-plugin config, checked against the schema the plugin declares
+    for entry in entries:
+        try:
+            schemas = host.call_strict(entry.name, "rosa_config_schema")
+        except PluginError as exc:
+            raise ConfigError(entry.where, str(exc)) from None
+        cw = entry.where.child("config", line_of(entry.raw, "config", entry.where.line))
+        if schemas and schemas[0]:
+            Validator(schemas[0]).validate(entry.config, cw)
+        elif entry.config:
+            raise ConfigError(cw, f"plugin '{entry.name}' takes no config")
+    _collect(host, "rosa_topics", "topic", registry.topics, registry.owners, pw)
+    tw = root.child("topics", line_of(data, "topics", root.line))
+    for topic, type_name in (data.get("topics") or {}).items():
+        cls = MESSAGE_TYPES.get(type_name)
+        if cls is None:
+            known = sorted(MESSAGE_TYPES)
+            raise ConfigError(_where(data["topics"], topic, tw),
+                              f"unknown message type '{type_name}'{suggest(type_name, known)}; "
+                              f"expected one of: {', '.join(known)}")
+        registry.topics[topic] = cls
+    for topic, cls in registry.topics.items():
+        bus.declare(topic, cls)
+        blackboard.declare(topic, None)
+    bw = root.child("blackboard", line_of(data, "blackboard", root.line))
+    for key, value in (data.get("blackboard") or {}).items():
+        if key in registry.topics:
+            raise ConfigError(_where(data["blackboard"], key, bw),
+                              f"'{key}' is a topic; its latest message is kept under that name already")
+        blackboard.declare(key, value)
+    registry.blackboard = blackboard.snapshot()
+    _collect(host, "rosa_actions", "action", registry.actions, registry.owners, pw)
+    _collect(host, "rosa_conditions", "function", registry.functions, registry.owners, pw)
+    _collect(host, "rosa_tree_nodes", "node", registry.nodes, registry.owners, pw)
+    core_context = PluginContext(CORE, runtime)
+    host.call_strict(CORE, "rosa_configure", config={}, context=core_context)
+    for entry in entries:
+        try:
+            host.call_strict(entry.name, "rosa_configure", config=entry.config,
+                             context=PluginContext(entry.name, runtime))
+        except PluginError as exc:
+            raise ConfigError(entry.where, str(exc)) from None
+
+
+def _behaviours(loaded: Loaded, root: Where) -> None:
+    data, base = loaded.data, loaded.file.parent
+    errors: list[ConfigError] = []
+    for i, rel in enumerate(data.get("trees") or []):
+        at = _where(data["trees"], i, root.child("trees", data.line_of("trees")))
+        try:
+            spec = load_tree(str(_file(base, rel, at)), loaded.registry, loaded.runtime)
+        except ConfigError as exc:
+            errors.append(exc)
+            continue
+        if spec.name in loaded.trees:
+            errors.append(ConfigError(at, f"two trees are named '{spec.name}'"))
+        loaded.trees[spec.name] = spec
+    for i, rel in enumerate(data.get("charts") or []):
+        at = _where(data["charts"], i, root.child("charts", data.line_of("charts")))
+        try:
+            chart = load_chart(str(_file(base, rel, at)), loaded.registry)
+        except ConfigError as exc:
+            errors.append(exc)
+            continue
+        if any(c.name == chart.name for c in loaded.charts):
+            errors.append(ConfigError(at, f"two statecharts are named '{chart.name}'"))
+        loaded.charts.append(chart)
+    if errors:
+        raise errors[0] if len(errors) == 1 else ConfigErrors(errors)
+    rw = root.child("run_trees", line_of(data, "run_trees", root.line))
+    for i, name in enumerate(data.get("run_trees") or []):
+        _need_tree(loaded, name, _where(data["run_trees"], i, rw))
+        loaded.run_trees.append(name)
+    for chart in loaded.charts:
+        for state in chart.all_states.values():
+            if state.tree:
+                _need_tree(loaded, state.tree, state.where.child("tree"))
+    check_events(loaded.charts, loaded.known_events())
+
+
+def _file(base: Path, rel: str, where: Where) -> Path:
+    path = (base / rel).resolve()
+    if not path.exists():
+        raise ConfigError(where, f"file not found: {path}")
+    return path
+
+
+def _need_tree(loaded: Loaded, name: str, where: Where) -> None:
+    if name not in loaded.trees:
+        known = sorted(loaded.trees)
+        raise ConfigError(where, f"unknown tree '{name}'{suggest(name, known)}; "
+                                 f"trees in this workstation: {', '.join(known) or 'none'}")
+
+
+def raised_events(loaded: Loaded) -> set[str]:
+    """Event names that a ``raise`` action anywhere in the behaviours can raise."""
+    names: set[str] = set()
+    for chart in loaded.charts:
+        for state in chart.all_states.values():
+            acts = list(state.enter) + list(state.exit)
+            for t in state.transitions + [t for _, t in state.timers]:
+                acts += t.actions
+            names |= {a.args["event"] for a in acts if a.name == "raise" and isinstance(a.args.get("event"), str)}
+    for spec in loaded.trees.values():
+        names |= _raised_in_tree(spec.data["root"])
+    return names
+
+
+def _raised_in_tree(node: Any) -> set[str]:
+    out: set[str] = set()
+    if isinstance(node, dict):
+        for key, value in node.items():
+            if key == "raise":
+                event = value.get("event") if isinstance(value, dict) else value
+                if isinstance(event, str):
+                    out.add(event)
+            else:
+                out |= _raised_in_tree(value)
+    elif isinstance(node, list):
+        for item in node:
+            out |= _raised_in_tree(item)
+    return out
+
+
+def known_events(registry: Registry, trees: dict[str, TreeSpec], raised: set[str]) -> set[str]:
+    results = {f"{t}.{r}" for t in trees for r in TREE_RESULTS}
+    return set(registry.topics) | raised | results
+
+
+def check_events(charts: list[ChartSpec], known: set[str]) -> None:
+    """Every ``on:`` event is a topic, a raised event or a tree result."""
+    for chart in charts:
+        for event, where in chart.event_sites():
+            if event.startswith("_after") or event in known:
+                continue
+            raise ConfigError(where, f"unknown event '{event}'{suggest(event, sorted(known))}; "
+                                     "an event is a topic, an event raised by a 'raise' action, "
+                                     "or a tree result such as TREE.success")
+
+
+__all__ = ["Loaded", "load_workstation", "RosaError"]
