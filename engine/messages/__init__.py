@@ -1,0 +1,72 @@
+"""The typed messages on the bus, named as in the RoSA paper.
+
+Perception (:mod:`.perception`): Joint, Body, Face, Attention, Utterance, Intent, Spot,
+Selection.  Actions and feedback (:mod:`.actions`): CubeMessage, CubeAction, RobotAction,
+RobotState, Say, Screen, ProjectorItem, ProjectorFrame.  Each is a frozen dataclass, checked on
+construction and JSON round-trippable through :class:`Message` (:mod:`.base`)::
+
+    Message.from_json(Utterance("hello").to_json()) == Utterance("hello")
+"""
+
+from .actions import (
+    IN_GRIPPER,
+    NEEDS_POSITION,
+    SPOT,
+    WITH_USER,
+    CubeAction,
+    CubeMessage,
+    ProjectorFrame,
+    ProjectorItem,
+    RobotAction,
+    RobotMode,
+    RobotState,
+    Say,
+    Screen,
+)
+from .base import MESSAGE_TYPES, Message
+from .fields import FrozenDict
+from .perception import (
+    EXPRESSIONS,
+    KINECT_JOINTS,
+    UNKNOWN_IDENTITY,
+    Attention,
+    Body,
+    Face,
+    HandState,
+    Intent,
+    Joint,
+    Selection,
+    Spot,
+    Utterance,
+)
+
+__all__ = [
+    "EXPRESSIONS",
+    "IN_GRIPPER",
+    "KINECT_JOINTS",
+    "MESSAGE_TYPES",
+    "NEEDS_POSITION",
+    "SPOT",
+    "UNKNOWN_IDENTITY",
+    "WITH_USER",
+    "Attention",
+    "Body",
+    "CubeAction",
+    "CubeMessage",
+    "Face",
+    "FrozenDict",
+    "HandState",
+    "Intent",
+    "Joint",
+    "Message",
+    "ProjectorFrame",
+    "ProjectorItem",
+    "RobotAction",
+    "RobotMode",
+    "RobotState",
+    "Say",
+    "Screen",
+    "Selection",
+    "Spot",
+    "Utterance",
+]
