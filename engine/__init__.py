@@ -5,3 +5,7 @@ Nothing in this package imports a plugin; modalities arrive through the hooks in
 """
 
 __version__ = "0.1.0"
+
+from .hookspecs import hookimpl  # noqa: E402  (the marker plugins decorate with)
+
+__all__ = ["hookimpl", "__version__"]

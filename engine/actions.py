@@ -159,9 +159,17 @@ def compile_actions(items: Any, where: Where, registry: Registry) -> list[Compil
             for i, item in enumerate(items)]
 
 
-def run_actions(actions: list[CompiledAction], ctx: ActionContext, scope: Any) -> bool:
-    """Run actions in order; stop at the first failure and return False."""
+def run_actions(actions: list[CompiledAction], ctx: ActionContext, scope: Any,
+                stop_on_failure: bool = True) -> bool:
+    """Run actions in order; False if one failed.
+
+    A tree's ``do`` stops at the first failure (the node fails); a chart's enter, exit and
+    transition actions run on past a failed one, so the session goes on degraded.
+    """
+    ok = True
     for action in actions:
         if not action.run(ctx, scope):
-            return False
-    return True
+            ok = False
+            if stop_on_failure:
+                break
+    return ok

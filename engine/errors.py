@@ -13,7 +13,7 @@ class Where:
     line: int = 0
     path: str = ""
 
-    def child(self, key: str | int, line: int | None = None) -> "Where":
+    def child(self, key: str | int, line: int | None = None) -> Where:
         if isinstance(key, int):
             path = f"{self.path}[{key}]"
         else:

@@ -15,6 +15,7 @@ The loop reads one clock.  On a :class:`SimClock` a run is as fast as the machin
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import py_trees
@@ -32,7 +33,7 @@ MAX_EVENTS_PER_MESSAGE = 1000
 class TreeRunner:
     """One tree of a workstation, ticked while active, tracing each node's status changes."""
 
-    def __init__(self, spec: TreeSpec, engine: "Engine") -> None:
+    def __init__(self, spec: TreeSpec, engine: Engine) -> None:
         self.spec = spec
         self.engine = engine
         self.root: py_trees.behaviour.Behaviour = spec.build(engine.runtime, engine.loaded.registry)
@@ -220,3 +221,56 @@ class Engine:
 
     def states(self) -> dict[str, str]:
         return {c.spec.name: c.state for c in self.charts}
+
+    # -- hot reload -------------------------------------------------------------------
+    def replace_chart(self, path: Path, spec: ChartSpec) -> None:
+        """Swap in a reloaded chart, keeping the active state if the new chart still has it."""
+        index = next((i for i, c in enumerate(self.charts) if Path(c.spec.file) == Path(path)), None)
+        new = self._chart(spec)
+        old = self.charts[index] if index is not None else None
+        if old is not None and old.started and old.state in spec.all_states:
+            before = _active_trees(old)
+            new.machine.set_state(old.state)
+            new.started = True
+            now = self.clock.now()
+            parts = old.state.split(".")
+            for depth in range(1, len(parts) + 1):
+                state = spec.all_states[".".join(parts[:depth])]
+                if state.timers:
+                    new._timers[state.full] = [(now + d, t.event) for d, t in state.timers]
+            for name in before:
+                self._tree_use(name, False)
+            for name in _active_trees(new):
+                self._tree_use(name, True)
+            self.charts[index] = new
+        else:
+            if old is not None:
+                old.stop()
+                self.charts[index] = new
+            else:
+                self.charts.append(new)
+            if self.started:
+                new.start()
+        self._index()
+
+    def replace_tree(self, spec: TreeSpec) -> None:
+        """Swap in a reloaded tree; it keeps running if it was running."""
+        old = self.trees.get(spec.name)
+        runner = TreeRunner(spec, self)
+        if old is not None:
+            runner.users = old.users
+            old.reset()
+        self.trees[spec.name] = runner
+
+
+def _active_trees(chart: Chart) -> list[str]:
+    """Trees of the states in the chart's active configuration."""
+    if not chart.started or not chart.state:
+        return []
+    parts = chart.state.split(".")
+    names = []
+    for depth in range(1, len(parts) + 1):
+        state = chart.spec.all_states.get(".".join(parts[:depth]))
+        if state is not None and state.tree:
+            names.append(state.tree)
+    return names

@@ -67,7 +67,7 @@ class StateSpec:
     timers: list[tuple[float, TransitionSpec]] = field(default_factory=list)
     tree: str | None = None
     initial: str | None = None
-    children: dict[str, "StateSpec"] = field(default_factory=dict)
+    children: dict[str, StateSpec] = field(default_factory=dict)
 
 
 @dataclass
@@ -288,7 +288,7 @@ class Chart:
         if s.timers:
             self._timers[s.full] = [(now + delay, t.event) for delay, t in s.timers]
         ctx, scope = self._ctx(ev)
-        run_actions(s.enter, ctx, scope)
+        run_actions(s.enter, ctx, scope, stop_on_failure=False)
         if s.tree and self.on_tree:
             self.on_tree(s.tree, True)
 
@@ -297,7 +297,7 @@ class Chart:
         if s.tree and self.on_tree:
             self.on_tree(s.tree, False)
         ctx, scope = self._ctx(ev)
-        run_actions(s.exit, ctx, scope)
+        run_actions(s.exit, ctx, scope, stop_on_failure=False)
         self.runtime.trace.emit("exit", self.source, state=s.full)
 
     def _transitioned(self, t: TransitionSpec, ev: Any) -> None:
@@ -306,7 +306,7 @@ class Chart:
         self.runtime.trace.emit("transition", self.source, event=event, source_state=t.source,
                                 target=t.target or "(internal)", state=self.state)
         ctx, scope = self._ctx(ev)
-        run_actions(t.actions, ctx, scope)
+        run_actions(t.actions, ctx, scope, stop_on_failure=False)
 
     # public
     @property

@@ -44,7 +44,7 @@ from .yamlfile import YDict, read_yaml
 class NodeSpec:
     """A leaf type a plugin offers: ``make(args, build) -> py_trees Behaviour``."""
 
-    make: Callable[[Any, "Build"], py_trees.behaviour.Behaviour]
+    make: Callable[[Any, Build], py_trees.behaviour.Behaviour]
     schema: dict
     description: str = ""
 

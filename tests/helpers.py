@@ -1,0 +1,36 @@
+"""Small helpers shared by the tests: write YAML files, load and run workstations."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+from rosa.engine.clock import SimClock
+from rosa.engine.loop import Engine
+from rosa.engine.trace import Recorder
+from rosa.engine.workstation import load_workstation
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def write(folder: Path, name: str, text: str) -> Path:
+    path = folder / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(textwrap.dedent(text).lstrip(), encoding="utf-8")
+    return path
+
+
+def engine_for(path: Path) -> tuple[Engine, Recorder, SimClock]:
+    clock = SimClock()
+    loaded = load_workstation(path, clock)
+    recorder = Recorder()
+    loaded.runtime.trace.listen(recorder)
+    return Engine(loaded), recorder, clock
+
+
+def step(engine: Engine, clock: SimClock, seconds: float) -> None:
+    """Tick at the workstation rate for ``seconds`` of simulated time."""
+    n = round(seconds / engine.period)
+    for _ in range(n):
+        clock.advance(engine.period)
+        engine.tick()
