@@ -20,7 +20,7 @@ CORE = "core"
 
 
 def _check_keys(args: dict, where: Where, registry: Registry) -> None:
-    known = sorted(registry.blackboard)
+    known = sorted(k for k in registry.blackboard if k not in registry.topics)
     for key in args:
         if key not in registry.blackboard:
             raise ConfigError(where.child(str(key)), f"unknown blackboard key '{key}'"

@@ -68,8 +68,8 @@ class TreeRunner:
                 self.statuses[i] = status
                 if trace.active:
                     trace.emit("tree", self.source, node=node.name, status=status.name)
-                if i == 0 and results and status in (Status.SUCCESS, Status.FAILURE) \
-                        and previous is not status:
+                if node is self.root and results and previous is not status \
+                        and status in (Status.SUCCESS, Status.FAILURE):
                     self.engine.runtime.raise_event(f"{self.name}.{status.name.lower()}")
 
 
