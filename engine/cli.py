@@ -195,8 +195,9 @@ def schema(argv: list[str], out: Console) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    out = Console()
-    err = Console(stderr=True)
+    # soft_wrap: a message is never broken mid-line, so it can be read, grepped and copied
+    out = Console(soft_wrap=True)
+    err = Console(stderr=True, soft_wrap=True)
     try:
         if argv and argv[0] in COMMANDS:
             return {"check": check, "graph": graph, "schema": schema}[argv[0]](argv[1:], out)
