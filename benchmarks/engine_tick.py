@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    .venv/bin/python benchmarks/engine_tick.py              # about 20 s on 2 cores
+    .venv/bin/python benchmarks/engine_tick.py              # about 30 s on 2 cores
     .venv/bin/python benchmarks/engine_tick.py --quick      # a few seconds, rougher figures
     .venv/bin/python benchmarks/engine_tick.py --markdown   # the table for benchmarks/RESULTS.md
 
@@ -86,8 +86,8 @@ class Sizes:
     wall_s: float       # wall-clock cross-check duration
 
 
-DEFAULT = Sizes(repeats=7, ticks=3000, tree_ticks=20_000, cycles=2000, ignored=10_000,
-                messages=200_000, loop_ticks=20_000, wall_s=2.0)
+DEFAULT = Sizes(repeats=11, ticks=2000, tree_ticks=12_000, cycles=1200, ignored=6000,
+                messages=120_000, loop_ticks=12_000, wall_s=2.0)
 QUICK = Sizes(repeats=3, ticks=450, tree_ticks=3000, cycles=300, ignored=1500,
               messages=30_000, loop_ticks=3000, wall_s=0.5)
 

@@ -110,8 +110,11 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
 
 
 def _live(engine: Engine, loaded, scenario, view, duration):
+    # The workstation's own sources play unless a scenario given on the command line
+    # replaces them.
+    sources = [] if scenario is not None else loaded.sources
     players = [Player(load_scenario(p, loaded.registry, loaded.known_events()), engine)
-               for p in loaded.sources]
+               for p in sources]
     checker = None
     if scenario is not None:
         players.append(Player(scenario, engine))

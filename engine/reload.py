@@ -47,7 +47,7 @@ class Reloader:
         if now < self.next_look:
             return
         self.next_look = now + self.poll
-        for path, kind in self.kinds.items():
+        for path in self.kinds:
             mtime = _mtime(path)
             if mtime != self.mtimes[path]:
                 self.mtimes[path] = mtime

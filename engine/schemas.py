@@ -262,7 +262,8 @@ EXPECTATION = {
         },
         "entered": {"type": "object", "additionalProperties": {"type": "array", "items": {"type": "string"}},
                     "description": "chart name: states entered, in this order"},
-        "tree": {"type": "object", "additionalProperties": {"enum": ["SUCCESS", "FAILURE", "RUNNING", "INVALID"]}},
+        "tree": {"type": "object",
+                 "additionalProperties": {"enum": ["SUCCESS", "FAILURE", "RUNNING", "INVALID"]}},
     },
     "minProperties": 1,
 }

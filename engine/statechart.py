@@ -148,8 +148,9 @@ class _Builder:
             self.all[full] = state
             out[name] = state
             reg = self.registry
-            state.enter = compile_actions(body.get("enter"), at.child("enter", line_of(body, "enter", at.line)), reg)
-            state.exit = compile_actions(body.get("exit"), at.child("exit", line_of(body, "exit", at.line)), reg)
+            for key in ("enter", "exit"):
+                actions = compile_actions(body.get(key), at.child(key, line_of(body, key, at.line)), reg)
+                setattr(state, key, actions)
             state.tree = body.get("tree")
             for event, value in (body.get("on") or {}).items():
                 on = body["on"]
@@ -188,8 +189,8 @@ class _Builder:
                 gw = at.child("guard", line_of(item, "guard", at.line))
                 guard = compile_expr(item["guard"], gw, self.registry.functions)
                 check_names(guard, gw, self.registry)
-            actions = compile_actions(item.get("actions"), at.child("actions", line_of(item, "actions", at.line)),
-                                      self.registry)
+            aw = at.child("actions", line_of(item, "actions", at.line))
+            actions = compile_actions(item.get("actions"), aw, self.registry)
             out.append(TransitionSpec(event, state.full, full, guard, actions, at))
         return out
 

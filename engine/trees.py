@@ -167,7 +167,8 @@ def plugin_node_schemas(registry: Registry) -> dict[str, dict]:
 def load_tree(path: str, registry: Registry, runtime: Runtime) -> TreeSpec:
     """Read, check shape, and build once against ``runtime`` so every name is resolved."""
     data = read_yaml(path)
-    Validator(tree_schema(plugin_node_schemas(registry))).validate(data, Where(str(path), getattr(data, "line", 1)))
+    schema = tree_schema(plugin_node_schemas(registry))
+    Validator(schema).validate(data, Where(str(path), getattr(data, "line", 1)))
     spec = TreeSpec(data["tree"], str(path), data, data.get("description", ""))
     spec.build(runtime, registry)  # stage two: raises ConfigError on any unresolved name
     return spec

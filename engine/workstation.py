@@ -261,7 +261,8 @@ def raised_events(loaded: Loaded) -> set[str]:
             acts = list(state.enter) + list(state.exit)
             for t in state.transitions + [t for _, t in state.timers]:
                 acts += t.actions
-            names |= {a.args["event"] for a in acts if a.name == "raise" and isinstance(a.args.get("event"), str)}
+            names |= {a.args["event"] for a in acts
+                      if a.name == "raise" and isinstance(a.args.get("event"), str)}
     for spec in loaded.trees.values():
         names |= _raised_in_tree(spec.data["root"])
     return names

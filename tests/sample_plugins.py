@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import py_trees
 from py_trees.common import Status
-
 from rosa.engine import hookimpl
 from rosa.engine.actions import ActionSpec
 from rosa.engine.messages import Say

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from helpers import engine_for, step, write
-
 from rosa.engine.messages import Attention, Utterance
 from rosa.engine.trace import event_consumed, state_entered
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 from helpers import REPO, write
-
 from rosa.engine.cli import main
 
 

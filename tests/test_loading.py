@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import pytest
 from helpers import REPO, engine_for, write
-
 from rosa.engine.clock import SimClock
 from rosa.engine.errors import ConfigError, ConfigErrors
 from rosa.engine.scenario import load_scenario
@@ -72,7 +71,6 @@ def test_shipped_demo_scenario_loads():
 
 def test_minimal_workstation_runs_its_chart_and_tree(ws):
     from helpers import step
-
     from rosa.engine.messages import Attention
 
     engine, rec, clock = engine_for(ws)
@@ -231,8 +229,8 @@ def test_scenario_with_a_malformed_message(ws, tmp_path):
         """)
     with pytest.raises(ConfigError) as info:
         load_scenario(path, loaded.registry, loaded.known_events())
-    assert str(info.value) == ("%s:3: steps[0].message: Attention.score: expected a number "
-                               "from 0 to 1, got 1.5" % path)
+    assert str(info.value) == (f"{path}:3: steps[0].message: Attention.score: expected a number "
+                               "from 0 to 1, got 1.5")
 
 
 def test_scenario_with_an_unknown_topic(ws, tmp_path):

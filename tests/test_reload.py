@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 
 from helpers import engine_for, step, write
-
 from rosa.engine.reload import Reloader
 
 CHART = """

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from helpers import REPO, write
-
 from rosa.engine.clock import SimClock
 from rosa.engine.loop import Engine
 from rosa.engine.scenario import load_scenario, run_scenario
@@ -42,13 +41,13 @@ def test_two_runs_of_one_scenario_give_identical_traces():
 
 
 def test_a_failed_expectation_says_what_differed(tmp_path):
-    path = write(tmp_path, "s.yaml", f"""
+    path = write(tmp_path, "s.yaml", """
         scenario: expects too much
         steps:
-          - {{at: 0.5s, topic: attention, message: {{person_id: 1, score: 0.9, attentive: true}}}}
+          - {at: 0.5s, topic: attention, message: {person_id: 1, score: 0.9, attentive: true}}
         expect:
-          - {{at: 1s, state: {{session: signed_in}}}}
-          - blackboard: {{user_name: Bob}}
+          - {at: 1s, state: {session: signed_in}}
+          - blackboard: {user_name: Bob}
         """)
     outcomes, _ = run(REPO / "workstations/ws1.yaml", path)
     failed = [o.message for o in outcomes if not o.ok]

@@ -5,7 +5,6 @@ from __future__ import annotations
 import jsonschema
 import pytest
 from helpers import REPO
-
 from rosa.engine.schemas import all_schemas
 from rosa.engine.yamlfile import read_yaml
 
