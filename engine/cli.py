@@ -82,7 +82,10 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
     writer = JsonlWriter(args.trace) if args.trace else None
     if writer:
         trace.listen(writer)
-    view = make_view(engine, mode, console=out, log_lines=options.get("log_lines", 10))
+    # the live view lays itself out and wraps its error lines; line output never wraps
+    live = mode == "rich" or (mode == "auto" and out.is_terminal)
+    view = make_view(engine, mode, console=Console() if live else out,
+                     log_lines=options.get("log_lines", 10))
     if view is not None:
         trace.listen(view)
     if realtime and options.get("hot_reload", True) and not args.no_reload:
