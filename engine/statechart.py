@@ -250,6 +250,15 @@ class Chart:
             for _, t in state.timers:
                 self._add(t)
         self.started = False
+        # events each state answers, with its ancestors': an event no active state answers
+        # is dropped here, without a trip through transitions' machine
+        self._handles: dict[str, frozenset[str]] = {}
+        for full in spec.all_states:
+            parts = full.split(SEP)
+            events: set[str] = set()
+            for depth in range(1, len(parts) + 1):
+                events |= {t.event for t in spec.all_states[SEP.join(parts[:depth])].transitions}
+            self._handles[full] = frozenset(events)
 
     # transitions wiring
     def _state_dict(self, s: StateSpec) -> dict:
@@ -344,6 +353,11 @@ class Chart:
     def send(self, event: str, data: Any = None) -> bool:
         """Deliver an event; True if a transition fired."""
         if event not in self._events or not self.started:
+            return False
+        if event not in self._handles.get(self.state, self._events):
+            if self.runtime.trace.active:
+                self.runtime.trace.emit("event", self.source, event=event, consumed=False,
+                                        state=self.state)
             return False
         self._fired = False
         scope = self.runtime.scope(data, self.state)
