@@ -76,5 +76,19 @@ states:
               - set: {intent_pending: "=event"}
       understood:
         on:
-          command_done: ready
+          command_sent: executing
           command_refused: ready
+      executing:
+        description: the cube logic checks the command, then the robot moves
+        on:
+          cube_refused:
+            target: ready
+            actions:
+              - say: "=event.reason"
+          robot_state:
+            - target: ready
+              guard: "event.state == 'ready' and len(event.queue) == 0 and event.current == null"
+            - target: ready
+              guard: "event.state == 'error'"
+              actions:
+                - say: "=\"Sorry, \" + event.message"

@@ -30,7 +30,7 @@ root:
                       destination: {position: "=[spot.cell[0], spot.cell[1], 1]"}
                 - say: "OK"
                 - set: {intent_pending: null}
-                - raise: command_done
+                - raise: command_sent
       - do:
           - say: "Sorry, I can only move cubes to where you point for now."
           - set: {intent_pending: null}

@@ -25,8 +25,8 @@ a warm-up; the cyclic garbage collector is off inside timed sections, as ``timei
    (a) and (b), the thread's CPU time over wall time.  A tick that follows a 33 ms sleep
    runs on cold caches and costs several times a tick in a tight loop.
 4. Statechart events per second sent to the session chart: events that fire transitions
-   (wake_word, intent, command_done cycling ready -> listening -> understood -> ready) and
-   events it ignores (command_done while ready; attention whose guard is false).
+   (wake_word, intent, command_refused cycling ready -> listening -> understood -> ready) and
+   events it ignores (command_refused while ready; attention whose guard is false).
 5. Bus messages per second in process: publish + drain of Attention, one subscriber.
 
 The exit status is 0 whatever the timings (a MISS is a figure, not an error); it is 1 only
@@ -211,8 +211,10 @@ class Station:
         """Point: the tree sends the cube action and the chart goes back to ready."""
         before = self.cube_actions
         self.publish("spot", self.spot)
-        self.tick()
-        self.tick()
+        for _ in range(8):   # the cube logic checks it, the (dry-run) robot moves, ready
+            self.tick()
+            if self.state == "signed_in.ready":
+                break
         need(self.state == "signed_in.ready", f"expected ready after the spot, got {self.state}")
         need(self.cube_actions == before + 1, "no cube action was published for the spot")
         for _ in range(round(SPOT_STALE * RATE)):
@@ -348,7 +350,7 @@ def bare_commands(d: dict, own_timeout: bool = False) -> py_trees.behaviour.Beha
                          [spot.cell[0], spot.cell[1], 1]))
         d["out"].append(("say", "OK"))
         d["intent_pending"] = None
-        d["out"].append(("raise", "command_done"))
+        d["out"].append(("raise", "command_refused"))
 
     def refuse(d: dict) -> None:
         d["out"].append(("say", "Sorry, I can only move cubes to where you point for now."))
@@ -519,7 +521,7 @@ def bench_chart(sizes: Sizes) -> dict[str, float]:
             for _ in range(n):
                 send("wake_word", wake)
                 send("intent", intent)
-                send("command_done", None)
+                send("command_refused", None)
             dt = time.perf_counter_ns() - t0
         need(chart.state == "signed_in.ready", f"chart cycle ended in {chart.state}")
         bus.drain()  # the screen messages the enter actions published
@@ -530,14 +532,14 @@ def bench_chart(sizes: Sizes) -> dict[str, float]:
         with Timed():
             t0 = time.perf_counter_ns()
             for _ in range(n // 2):
-                fired += send("command_done", None)
+                fired += send("command_refused", None)
                 fired += send("attention", not_attentive)
             dt = time.perf_counter_ns() - t0
         need(fired == 0 and chart.state == "signed_in.ready", "an 'ignored' event fired")
         return 2 * (n // 2) / (dt / 1e9)
 
     # check that each cycle really fires three transitions
-    need(send("wake_word", wake) and send("intent", intent) and send("command_done", None),
+    need(send("wake_word", wake) and send("intent", intent) and send("command_refused", None),
          "a cycle event did not fire a transition")
     cycles(max(50, sizes.cycles // 5))
     ignored(max(100, sizes.ignored // 5))

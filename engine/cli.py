@@ -27,6 +27,7 @@ from .errors import ConfigErrors, RosaError
 from .graph import draw
 from .loop import Engine
 from .paths import find_file
+from .plugins import plugin_commands
 from .reload import Reloader
 from .scenario import Checker, Player, load_scenario, run_scenario
 from .schemas import all_schemas
@@ -40,7 +41,8 @@ COMMANDS = ("check", "graph", "schema")
 
 def _run_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="rosa-engine", description="Run a RoSA workstation.",
-                                epilog="other commands: rosa-engine check|graph|schema --help")
+                                epilog="other commands: rosa-engine check|graph|schema --help, "
+                                       "and those of installed plugins (rosa-engine users --help)")
     p.add_argument("workstation", help="workstation file, e.g. workstations/ws1.yaml or ws1.yaml")
     p.add_argument("--scenario", help="scenario file to play and check")
     p.add_argument("--realtime", action="store_true",
@@ -207,6 +209,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if argv and argv[0] in COMMANDS:
             return {"check": check, "graph": graph, "schema": schema}[argv[0]](argv[1:], out)
+        if argv and not argv[0].startswith("-") and not argv[0].endswith((".yaml", ".yml")):
+            extra = plugin_commands(Trace(lambda: 0.0))
+            if argv[0] in extra:
+                return int(extra[argv[0]](argv[1:]) or 0)
         return run(_run_parser().parse_args(argv), out, err)
     except RosaError as exc:
         return _errors(exc, err)

@@ -49,6 +49,15 @@ def rosa_topics() -> dict[str, type]:
 
 
 @hookspec
+def rosa_blackboard() -> dict[str, Any]:
+    """Return session keys this plugin writes, with initial values: ``{key: value}``.
+
+    They are declared like the workstation's own ``blackboard:`` keys, so behaviours may
+    read them and the plugin may ``context.blackboard.set`` them.
+    """
+
+
+@hookspec
 def rosa_conditions() -> dict[str, Any]:
     """Return functions usable in guards and tree conditions: ``{name: callable}``.
 
@@ -100,6 +109,17 @@ def rosa_tick(now: float) -> None:
 @hookspec
 def rosa_stop() -> None:
     """Close devices and stop threads; called once when the workstation stops."""
+
+
+# -- command line ---------------------------------------------------------------------
+
+@hookspec
+def rosa_cli_commands() -> dict[str, Any]:
+    """Return subcommands for ``rosa-engine``: ``{name: fn(argv: list[str]) -> int}``.
+
+    Asked of the plugins installed through the ``rosa.plugins`` entry points (no
+    workstation is loaded); ``rosa-engine NAME ARGS...`` calls ``fn(ARGS)``.
+    """
 
 
 # -- observation ----------------------------------------------------------------------

@@ -123,7 +123,8 @@ class Engine:
             if self.host.implements(name, "rosa_start"):
                 for impl in self.host._impls("rosa_start", only=name):
                     try:
-                        impl.function(*[{"context": PluginContext(name, self.runtime)}[a]
+                        impl.function(*[{"context": PluginContext(name, self.runtime,
+                                                                  self.loaded.file.parent)}[a]
                                         for a in impl.argnames])
                     except Exception as exc:
                         self.host.fail(name, "rosa_start", exc)

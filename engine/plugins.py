@@ -13,6 +13,7 @@ import importlib
 import importlib.metadata
 from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import pluggy
@@ -66,6 +67,12 @@ class PluginContext:
 
     name: str
     runtime: Runtime
+    base: Path = Path(".")   # the workstation file's folder: relative config paths start here
+
+    def path(self, value: str) -> Path:
+        """A path from the plugin's config, relative to the workstation file."""
+        p = Path(value).expanduser()
+        return p if p.is_absolute() else (self.base / p).resolve()
 
     @property
     def bus(self):
@@ -177,3 +184,17 @@ class PluginHost:
                     self.fail(name, "rosa_message", exc)
 
         return deliver
+
+
+def plugin_commands(trace: Trace) -> dict[str, Any]:
+    """``rosa-engine`` subcommands offered by installed plugins (``rosa_cli_commands``)."""
+    host = PluginHost(trace)
+    for name, ep in installed_plugins().items():
+        try:
+            host.add(name, ep.load()())
+        except Exception:  # a broken installed plugin must not break the other commands
+            continue
+    commands: dict[str, Any] = {}
+    for _, result in host.call_each("rosa_cli_commands"):
+        commands.update(result or {})
+    return commands

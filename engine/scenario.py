@@ -27,8 +27,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .errors import ConfigError, MessageError, Where
-from .expr import parse_duration
+from .actions import check_names
+from .errors import ConfigError, MessageError, RosaError, Where
+from .expr import Expr, compile_expr, parse_duration
 from .loop import Engine
 from .runtime import Registry
 from .schema import Validator, suggest
@@ -127,6 +128,11 @@ def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[
 
 
 def _check_expectation(checks: dict, at: Where, registry: Registry) -> None:
+    if "expr" in checks:
+        ew = at.child("expr")
+        expr = compile_expr(checks["expr"], ew, registry.functions)
+        check_names(expr, ew, registry)
+        checks["expr"] = expr
     for key in checks.get("blackboard") or {}:
         root = str(key).split(".")[0]
         if root not in registry.blackboard and root not in registry.topics:
@@ -256,6 +262,14 @@ class Checker:
             it = iter(got)
             ok = all(any(s == w or s.startswith(w + ".") for s in it) for w in want)
             yield ok, f"states of {chart} entered in order {list(want)}: got {got}"
+
+    def _expr(self, expr: Expr):
+        try:
+            value = expr.eval(self.engine.runtime.scope())
+        except RosaError as exc:
+            yield False, f"expression '{expr.text}' failed: {exc}"
+            return
+        yield bool(value), f"expression '{expr.text}' is {'true' if value else 'false'}"
 
     def _tree(self, body: dict):
         for name, want in body.items():

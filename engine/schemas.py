@@ -262,6 +262,7 @@ EXPECTATION = {
         },
         "entered": {"type": "object", "additionalProperties": {"type": "array", "items": {"type": "string"}},
                     "description": "chart name: states entered, in this order"},
+        "expr": {**EXPR, "description": "an expression that must be true (plugin functions too)"},
         "tree": {"type": "object",
                  "additionalProperties": {"enum": ["SUCCESS", "FAILURE", "RUNNING", "INVALID"]}},
     },

@@ -302,7 +302,8 @@ class LiveView(_TraceView):
                 rows.append((label, _compact(value)))
         lines += [_line((f"{k:<{LABEL}}", "dim"), v if v else ("-", "dim")) for k, v in rows]
         plugins = _line(("plugins".ljust(LABEL), "dim"))
-        for name, status in e.host.status.items():
+        # failed plugins first: the line is cut at the column's width
+        for name, status in sorted(e.host.status.items(), key=lambda item: item[1] == "ok"):
             plugins.append(f"{name} ")
             plugins.append(*(("✓ ", "green") if status == "ok" else ("✗ ", "bold red")))
         return [*lines, plugins, *_scene(bb.get("scene"))]

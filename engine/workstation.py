@@ -149,7 +149,7 @@ def _collect(host: PluginHost, hook: str, kind: str, into: dict, owners: dict, w
         for result in results:
             for key, value in (result or {}).items():
                 owner = owners.get(f"{kind}:{key}")
-                if owner is not None and owner != name:
+                if owner is not None and owner != name and into.get(key) is not value:
                     raise ConfigError(where, f"{kind} '{key}' is offered by two plugins: "
                                              f"'{owner}' and '{name}'")
                 into[key] = value
@@ -183,6 +183,10 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
     for topic, cls in registry.topics.items():
         bus.declare(topic, cls)
         blackboard.declare(topic, None)
+    plugin_keys: dict[str, Any] = {}
+    _collect(host, "rosa_blackboard", "blackboard key", plugin_keys, registry.owners, pw)
+    for key, value in plugin_keys.items():
+        blackboard.declare(key, value)
     bw = root.child("blackboard", line_of(data, "blackboard", root.line))
     for key, value in (data.get("blackboard") or {}).items():
         if key in registry.topics:
@@ -193,12 +197,13 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
     _collect(host, "rosa_actions", "action", registry.actions, registry.owners, pw)
     _collect(host, "rosa_conditions", "function", registry.functions, registry.owners, pw)
     _collect(host, "rosa_tree_nodes", "node", registry.nodes, registry.owners, pw)
-    core_context = PluginContext(CORE, runtime)
+    base = Path(root.file).parent
+    core_context = PluginContext(CORE, runtime, base)
     host.call_strict(CORE, "rosa_configure", config={}, context=core_context)
     for entry in entries:
         try:
             host.call_strict(entry.name, "rosa_configure", config=entry.config,
-                             context=PluginContext(entry.name, runtime))
+                             context=PluginContext(entry.name, runtime, base))
         except PluginError as exc:
             raise ConfigError(entry.where, str(exc)) from None
 

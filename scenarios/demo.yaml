@@ -29,4 +29,5 @@ expect:
         destination: {letter: null, color: null, position: [10.0, 6.0, 1.0]}
   - published: {topic: say, match: {text: "Hello Alice"}}
   - state: {session: idle}
-  - entered: {session: [idle, identifying, signed_in.ready, signed_in.listening, signed_in.understood, signed_in.ready, idle]}
+  - entered: {session: [idle, identifying, signed_in.ready, signed_in.listening, signed_in.understood, signed_in.executing, signed_in.ready, idle]}
+  - expr: "cube_position('A', 'black') == [10, 6, 1]"

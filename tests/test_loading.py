@@ -66,7 +66,7 @@ def test_shipped_demo_scenario_loads():
     scenario = load_scenario(REPO / "scenarios/demo.yaml", loaded.registry, loaded.known_events())
     assert scenario.steps[0].topic == "attention"
     assert scenario.duration == 14.0
-    assert len(scenario.expectations) == 6
+    assert len(scenario.expectations) == 7
 
 
 def test_minimal_workstation_runs_its_chart_and_tree(ws):

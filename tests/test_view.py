@@ -80,7 +80,8 @@ def test_live_view_shows_the_session_in_80x24():
     for node in ("handle command", "nothing to do", "needs a spot", "timeout 3s"):
         assert node in text
     assert "▶ timeout 3s" in text
-    assert "no scene" in text
+    assert "·A·B·C·R·S·T" in text                     # the cubes of ws1's table
+    assert "cubes ✓ robot ✓" in text
     assert "listening -> understood  (intent)" in text
 
 
@@ -120,8 +121,9 @@ def test_reload_error_stays_until_a_good_reload():
 
 def test_scene_grid_draws_cubes_stacks_gripper_and_user():
     engine = engine_at(0)
+    engine.tick()                       # the plugins report their own scene and robot first
     bb = engine.runtime.blackboard
-    bb.declare("scene", [
+    bb.put_quiet("scene", [
         CubeMessage(letter="A", color="black", position=(0, 0, 1)),
         {"letter": "B", "color": "white", "position": [10, 6, 1]},
         {"letter": "C", "color": "black", "position": [10, 6, 2]},   # on top of B
@@ -132,7 +134,6 @@ def test_scene_grid_draws_cubes_stacks_gripper_and_user():
         state="busy", current=RobotAction(mode="pick", position=(10, 6, 2)),
         queue=(RobotAction(mode="give"),)))
     view = listening(LiveView(engine, small_console()))
-    engine.tick()
     text = screen(view)
     assert "robot     busy pick (10,6,2), then give" in text
     assert "gripper D" in text and "user E" in text

@@ -1,6 +1,11 @@
 workstation: ws1
 description: WS1 of the RoSA paper (4.1) — letter cubes on a 2.5 cm grid and a UR5e cobot
 rate: 30
+plugins:
+  - use: cubes
+    config: {scene: ../scenes/ws1_table.yaml}
+  - use: robot
+    config: {backend: dryrun, scene: ../scenes/ws1_table.yaml}
 blackboard:
   user: null
   user_name: ""

@@ -1,0 +1,138 @@
+"""The cube module as an engine plugin.
+
+Subscribes to ``cube_action``: each CubeAction is checked against the *planned* scene (the
+scene after every robot action already queued) and becomes ``robot_action`` messages and a
+``cube_plan``, or a ``cube_refused`` with the reason.  The robot reports each finished
+action's cube on ``cube`` (paper 5.3.3: "the Robot Module would report the new position"),
+which updates the scene itself; the blackboard key ``scene`` always holds the cubes as
+``CubeMessage``s for behaviours and the view.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rosa.engine import hookimpl
+from rosa.engine.actions import ActionSpec
+from rosa.engine.messages import CubeAction, CubeMessage, RobotAction, RobotState
+
+from ..scene.scenefile import load_scene_file
+from .logic import Refused, apply_plan, plan, put_everything_back
+from .messages import CubePlan, CubeRefusal
+from .scene import CubeScene, key_of, on_table
+
+
+class CubesPlugin:
+    def __init__(self) -> None:
+        self.context: Any = None
+        self.scene: CubeScene | None = None      # as the robot reports it
+        self.planned: CubeScene | None = None    # after the queued actions
+        self.next_id = 1
+
+    @hookimpl
+    def rosa_config_schema(self) -> dict:
+        return {"type": "object", "additionalProperties": False, "required": ["scene"],
+                "properties": {"scene": {"type": "string",
+                                         "description": "scene file (grid, robot base, cubes)"}}}
+
+    @hookimpl
+    def rosa_configure(self, config: dict, context: Any) -> None:
+        scene_file = load_scene_file(context.path(config["scene"]))
+        self.context = context
+        self.scene = CubeScene.from_cubes(scene_file.grid, scene_file.cubes)
+        self.planned = self.scene.copy()
+        self._publish_scene()
+
+    @hookimpl
+    def rosa_topics(self) -> dict[str, type]:
+        return {"cube": CubeMessage, "cube_refused": CubeRefusal, "cube_plan": CubePlan}
+
+    @hookimpl
+    def rosa_blackboard(self) -> dict[str, Any]:
+        return {"scene": self.scene.messages() if self.scene else (), "refusal": None}
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["cube_action", "cube", "robot_state"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: Any) -> None:
+        if topic == "cube_action":
+            self.submit(message)
+        elif topic == "cube":
+            self.scene.move(key_of(message), message.position)
+            self._publish_scene()
+        elif topic == "robot_state" and isinstance(message, RobotState):
+            if message.state != "busy" and not message.queue and message.current is None:
+                self.planned = self.scene.copy()   # nothing pending: plan from what is real
+
+    def submit(self, action: CubeAction) -> bool:
+        """Check ``action``; queue its robot actions or publish the refusal."""
+        try:
+            p = plan(self.planned, action)
+        except Refused as exc:
+            self._refuse(exc, action)
+            return False
+        self._send(p, action)
+        return True
+
+    def _refuse(self, exc: Refused, action: CubeAction | None) -> None:
+        r = exc.refusal
+        candidates = tuple(CubeMessage(letter=k[0], color=k[1],
+                                       position=self.planned.cubes[k]) for k in r.candidates
+                           if k in self.planned.cubes)
+        refusal = CubeRefusal(kind=r.kind, reason=r.reason, action=action, candidates=candidates)
+        self.context.blackboard.set("refusal", refusal)
+        self.context.publish("cube_refused", refusal)
+
+    def _send(self, p: Any, action: CubeAction | None) -> None:
+        apply_plan(self.planned, p)
+        for step in p.actions:
+            self.context.publish("robot_action", RobotAction(
+                mode=step.mode, position=step.position, cube=step.cube, action_id=self.next_id))
+            self.next_id += 1
+        self.context.publish("cube_plan", CubePlan(text=p.text, steps=len(p.actions), action=action))
+
+    def _publish_scene(self) -> None:
+        self.context.blackboard.set("scene", self.scene.messages())
+
+    # -- for behaviours -------------------------------------------------------------
+    @hookimpl
+    def rosa_actions(self) -> dict[str, ActionSpec]:
+        return {"put_everything_back": ActionSpec(self._put_back, {"type": "object",
+                                                                   "additionalProperties": False},
+                                                  description="move every cube to where it began")}
+
+    def _put_back(self, ctx: Any) -> bool:
+        try:
+            p = put_everything_back(self.planned)
+        except Refused as exc:
+            self._refuse(exc, None)
+            return False
+        self._send(p, None)
+        return True
+
+    @hookimpl
+    def rosa_conditions(self) -> dict[str, Any]:
+        return {
+            "cube_at": self._cube_at,
+            "gripper_cube": lambda: self._message(self.scene.in_gripper()),
+            "cubes_with_user": lambda: [self._message(k) for k in self.scene.with_user()],
+            "cube_position": self._position,
+        }
+
+    def _cube_at(self, cell: Any) -> CubeMessage | None:
+        """The top cube covering a grid point (a Spot's cell), or None."""
+        if cell is None:
+            return None
+        hits = self.scene.covering(float(cell[0]), float(cell[1]))
+        return self._message(hits[0]) if hits else None
+
+    def _position(self, letter: str, color: str) -> Any:
+        pos = self.scene.cubes.get((letter, color))
+        return list(pos) if pos is not None and on_table(pos) else pos
+
+    def _message(self, key: Any) -> CubeMessage | None:
+        if key is None:
+            return None
+        return CubeMessage(letter=key[0], color=key[1], position=self.scene.cubes[key])

@@ -1,0 +1,159 @@
+"""The robot module as an engine plugin: ``robot_action`` in, ``robot_state`` and ``cube`` out.
+
+Config picks the backend (``dryrun``, ``mujoco`` or ``rtde``) and the scene file it works in.
+After each finished action the cube it handled is reported on ``cube`` with its new
+position, as the paper's Robot Module reports to the Scene Module; the backend is stepped on
+every tick with the workstation clock, so a simulated arm moves on simulated time.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from rosa.engine import hookimpl
+from rosa.engine.errors import PluginError
+from rosa.engine.messages import IN_GRIPPER, WITH_USER, CubeMessage, RobotAction, RobotState
+
+from ..scene.scenefile import load_scene_file
+from .backend import HANDOVER, Progress
+from .queue import RobotQueue
+
+BACKENDS = ("dryrun", "mujoco", "rtde")
+
+
+class RobotPlugin:
+    def __init__(self) -> None:
+        self.config: dict = {}
+        self.context: Any = None
+        self.queue: RobotQueue | None = None
+        self.backend: Any = None
+
+    @hookimpl
+    def rosa_config_schema(self) -> dict:
+        return {
+            "type": "object", "additionalProperties": False, "required": ["scene"],
+            "properties": {
+                "backend": {"enum": list(BACKENDS), "description": "default mujoco"},
+                "scene": {"type": "string", "description": "scene file: grid, robot base, cubes"},
+                "dryrun": {"type": "object", "additionalProperties": False,
+                           "properties": {"duration": {"type": "number", "minimum": 0}}},
+                "mujoco": {"type": "object", "additionalProperties": False,
+                           "properties": {"speed": {"type": "number", "exclusiveMinimum": 0,
+                                                    "maximum": 1},
+                                          "viewer": {"type": "boolean"}}},
+                "rtde": {"type": "object", "additionalProperties": False, "required": ["host"],
+                         "properties": {"host": {"type": "string"}}},
+            },
+        }
+
+    @hookimpl
+    def rosa_configure(self, config: dict, context: Any) -> None:
+        self.config = config
+        self.context = context
+        self.scene_path = context.path(config["scene"])
+        if not self.scene_path.exists():
+            raise PluginError(f"scene file not found: {self.scene_path}")
+        if config.get("backend") == "rtde" and "rtde" not in config:
+            raise PluginError("the rtde backend needs 'rtde: {host: ADDRESS}'")
+        scene = load_scene_file(self.scene_path)
+        self.grid = scene.grid
+        # where each cube should be after the actions done so far, to compare with what
+        # the backend measures
+        self.expected = {(c.letter, c.color): c.position for c in scene.cubes}
+
+    @hookimpl
+    def rosa_topics(self) -> dict[str, type]:
+        return {"cube": CubeMessage}
+
+    def _make_backend(self) -> Any:
+        kind = self.config.get("backend", "mujoco")
+        options = dict(self.config.get(kind) or {})
+        if kind == "dryrun":
+            from .dryrun import DryRunBackend
+            return DryRunBackend(**options)
+        if kind == "mujoco":
+            try:
+                from .mujoco.backend import MujocoBackend
+            except ImportError as exc:
+                raise PluginError(f"the mujoco backend needs the 'robot' extra "
+                                  f"(pip install 'rosa-engine[robot]'): {exc}") from None
+            return MujocoBackend(self.scene_path, **options)
+        from .rtde import RtdeBackend
+        return RtdeBackend(self.scene_path, **options)
+
+    @hookimpl
+    def rosa_start(self, context: Any) -> None:
+        self.backend = self._make_backend()
+        self.backend.start()
+        self.queue = RobotQueue(self.backend, self._report)
+        self._report(self.queue.snapshot(context.clock.now()), None, None)
+
+    @hookimpl
+    def rosa_stop(self) -> None:
+        if self.backend is not None:
+            self.backend.stop()
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["robot_action"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: RobotAction) -> None:
+        self.queue.submit(message, self.context.clock.now())
+
+    @hookimpl
+    def rosa_tick(self, now: float) -> None:
+        self.queue.tick(now)
+
+    def _report(self, state: RobotState, done: RobotAction | None, progress: Progress | None) -> None:
+        if done is not None and progress is not None and progress.done and done.cube is not None:
+            self.expected[(done.cube.letter, done.cube.color)] = done.cube.position
+            self.context.publish("cube", done.cube)
+        if progress is not None and progress.mismatch:
+            self.context.log("after " + done.mode + ": " + "; ".join(progress.mismatch))
+        self.context.publish("robot_state", state)
+
+    @hookimpl
+    def rosa_conditions(self) -> dict[str, Any]:
+        return {"robot_idle": lambda: self.queue is not None and self.queue.current is None
+                and not self.queue.pending,
+                "cube_error_mm": self.cube_error_mm,
+                "max_cube_error_mm": self.max_cube_error_mm}
+
+    def cube_error_mm(self, letter: str, color: str) -> float | None:
+        """How far the measured cube is from where the robot put it, in mm (None: unknown).
+
+        A cube handed to the user is measured against the hand-over point, in the plane.
+        """
+        measured = self.backend.measured_cubes() if self.backend is not None else None
+        key = (letter, color)
+        if measured is None or key not in measured or key not in self.expected:
+            return None
+        pos = self.expected[key]
+        m = np.asarray(measured[key])
+        if pos == WITH_USER:
+            return float(np.linalg.norm(m[:2] - np.asarray(HANDOVER)) * 1000)
+        if pos == IN_GRIPPER:
+            return None
+        return float(np.linalg.norm(m - np.asarray(self.grid.to_table(*pos))) * 1000)
+
+    def max_cube_error_mm(self) -> float | None:
+        """The largest error over every cube on the table (None: nothing measured)."""
+        errors = [self.cube_error_mm(*key) for key, pos in self.expected.items()
+                  if pos not in (WITH_USER, IN_GRIPPER)]
+        errors = [e for e in errors if e is not None]
+        return max(errors) if errors else None
+
+    @hookimpl
+    def rosa_trace_panels(self) -> dict[str, Any]:
+        def panel() -> str:
+            q = self.queue
+            if q is None:
+                return "not started"
+            lines = [f"{self.backend.name}: {q.state}" + (f" — {q.message}" if q.message else "")]
+            if q.current is not None:
+                lines.append(f"now: {q.current.mode} {q.detail}")
+            lines += [f"next: {a.mode} {a.position or ''}" for a in list(q.pending)[:3]]
+            return "\n".join(lines)
+        return {"robot": panel}

@@ -1,0 +1,5 @@
+"""The scene module of the RoSA paper (5.1): table grid, calibration, cubes layout, projector.
+
+``grid`` converts between grid positions, table metres, the robot base frame and projector
+pixels; ``scenefile`` reads a table's YAML description (grid, robot base, initial cubes).
+"""
