@@ -15,6 +15,7 @@ The loop reads one clock.  On a :class:`SimClock` a run is as fast as the machin
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -194,9 +195,13 @@ class Engine:
             hook()
         self.ticks += 1
 
-    def run(self, until: float | None = None, max_ticks: int | None = None,
+    def run(self, until: float | Callable[[], float] | None = None, max_ticks: int | None = None,
             before_tick: Any = None, stop: bool = True) -> None:
-        """Tick at the loop rate on the workstation clock until ``until`` or ``max_ticks``."""
+        """Tick at the loop rate on the workstation clock until ``until`` or ``max_ticks``.
+
+        ``until`` may be a callable, asked before each tick for the time to stop at.
+        """
+        end = until if callable(until) else (lambda: until)
         self.start()
         t0 = self.clock.now()
         k = 0
@@ -205,7 +210,8 @@ class Engine:
                 # tick k falls at t0 + k/rate: computed, not accumulated, so that simulated
                 # times stay exact and traces stay identical from run to run
                 next_t = round(t0 + k * self.period, 9)
-                if until is not None and next_t > until + 1e-9:
+                stop_at = end()
+                if stop_at is not None and next_t > stop_at + 1e-9:
                     break
                 self.clock.sleep_until(next_t)
                 if before_tick is not None:

@@ -62,6 +62,8 @@ class Scenario:
     duration: float
     steps: list[Step]
     expectations: list[Expectation] = field(default_factory=list)
+    end_when: Expr | None = None   # stop early once true, after the last step ...
+    settle: float = 0.0            # ... and this long after
 
 
 def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Scenario:
@@ -85,7 +87,14 @@ def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Sce
     last = max([s.t for s in steps] + [e.at or 0.0 for e in expectations] + [0.0])
     duration = (parse_duration(data["duration"], root.child("duration", data.line_of("duration")))
                 if "duration" in data else last + TAIL)
-    return Scenario(data["scenario"], str(path), duration, steps, expectations)
+    end_when = None
+    if "end_when" in data:
+        ew = root.child("end_when", data.line_of("end_when"))
+        end_when = compile_expr(data["end_when"], ew, registry.functions)
+        check_names(end_when, ew, registry)
+    settle = (parse_duration(data["settle"], root.child("settle", data.line_of("settle")))
+              if "settle" in data else 0.0)
+    return Scenario(data["scenario"], str(path), duration, steps, expectations, end_when, settle)
 
 
 def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[Step]:
@@ -271,6 +280,10 @@ class Checker:
             return
         yield bool(value), f"expression '{expr.text}' is {'true' if value else 'false'}"
 
+    def _never(self, text: str):
+        yield False, (f"'{text}' never held within the scenario's duration "
+                      f"({self.scenario.duration:g} s)")
+
     def _tree(self, body: dict):
         for name, want in body.items():
             runner = self.engine.trees.get(name)
@@ -305,12 +318,36 @@ def _fits(got: Any, want: Any) -> bool:
     return got == want
 
 
+def _run_until(engine: Engine, scenario: Scenario, player: Player) -> None:
+    """Tick until ``end_when`` holds after the last step, then ``settle`` more, at most
+    ``duration``; an end that never came is reported as a failed expectation."""
+    state = {"end": scenario.duration}
+
+    def check_end() -> None:     # after each tick, so the last step has been handled
+        now = engine.clock.now()
+        quiet = engine.runtime.bus.transport.pending() == 0   # nothing still on its way
+        if state["end"] == scenario.duration and player.done and quiet and \
+                scenario.end_when.eval(engine.runtime.scope()):
+            state["end"] = min(scenario.duration, now + scenario.settle)
+            engine.runtime.trace.emit("log", scenario.name, text=(
+                f"'{scenario.end_when.text}' holds: ending in {scenario.settle:g} s"))
+
+    engine.extra_tick.append(check_end)
+    engine.run(until=lambda: state["end"], before_tick=player, stop=False)
+    if state["end"] == scenario.duration:
+        scenario.expectations.append(Expectation(None, {"never": scenario.end_when.text},
+                                                 Where(scenario.file, 0, "end_when")))
+
+
 def run_scenario(engine: Engine, scenario: Scenario) -> list[Outcome]:
     """Run ``scenario`` to its end on the engine's (simulated) clock; return every outcome."""
     player = Player(scenario, engine)
     checker = Checker(scenario, engine)
     engine.extra_tick.append(lambda: checker(engine.clock.now()))
-    engine.run(until=scenario.duration, before_tick=player, stop=False)
+    if scenario.end_when is None:
+        engine.run(until=scenario.duration, before_tick=player, stop=False)
+    else:
+        _run_until(engine, scenario, player)
     outcomes = checker.finish()
     engine.stop()
     return outcomes

@@ -278,6 +278,8 @@ SCENARIO: dict[str, Any] = {
         "scenario": {"type": "string"},
         "description": {"type": "string"},
         "duration": DURATION,
+        "end_when": {**EXPR, "description": "stop early once this is true (after the last step)"},
+        "settle": {**DURATION, "description": "run this long after end_when holds (default 0)"},
         "steps": {"type": "array", "items": MESSAGE_STEP},
         "expect": {"type": "array", "items": EXPECTATION},
     },

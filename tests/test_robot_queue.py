@@ -101,3 +101,42 @@ def test_refused_cube_action_is_published_with_its_reason(tmp_path):
     assert refused[0].reason == "There are 2 cubes A: black at (10, 8) and white at (10, 14)."
     assert {c.color for c in refused[0].candidates} == {"black", "white"}
     assert rec.of("message", "robot_action") == []
+
+
+def test_scenario_ends_when_the_robot_is_done_and_settled(tmp_path):
+    from rosa.engine.scenario import load_scenario, run_scenario
+
+    ws = write(tmp_path, "ws.yaml", WS % {"scene": REPO / "scenes/ws1_table.yaml"})
+    engine, rec, clock = engine_for(ws)
+    path = write(tmp_path, "s.yaml", """
+        scenario: move R
+        duration: 60s
+        end_when: "robot_idle()"
+        settle: 2s
+        steps:
+          - {at: 0.5s, topic: cube_action,
+             message: {source: {letter: R}, destination: {position: [20, 18, 1]}}}
+        expect:
+          - expr: "cube_position('R', 'black') == [20, 18, 1]"
+        """)
+    loaded = engine.loaded
+    scenario = load_scenario(path, loaded.registry, loaded.known_events())
+    outcomes = run_scenario(engine, scenario)
+    assert [o.ok for o in outcomes] == [True]
+    assert 2.5 < clock.now() < 4.0       # two 0.5 s actions, 2 s settling: not 60 s
+
+
+def test_scenario_whose_end_never_comes_fails(tmp_path):
+    from rosa.engine.scenario import load_scenario, run_scenario
+
+    ws = write(tmp_path, "ws.yaml", WS % {"scene": REPO / "scenes/ws1_table.yaml"})
+    engine, rec, clock = engine_for(ws)
+    path = write(tmp_path, "s.yaml", """
+        scenario: never
+        duration: 2s
+        end_when: "cube_position('R', 'black') == [1, 1, 1]"
+        steps: []
+        """)
+    scenario = load_scenario(path, engine.loaded.registry, engine.loaded.known_events())
+    outcomes = run_scenario(engine, scenario)
+    assert not outcomes[0].ok and "never held within the scenario's duration (2 s)" in outcomes[0].message

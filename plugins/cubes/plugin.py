@@ -19,7 +19,7 @@ from rosa.engine.messages import CubeAction, CubeMessage, RobotAction, RobotStat
 from ..scene.scenefile import load_scene_file
 from .logic import Refused, apply_plan, plan, put_everything_back
 from .messages import CubePlan, CubeRefusal
-from .scene import CubeScene, key_of, on_table
+from .scene import CubeScene, key_of
 
 
 class CubesPlugin:
@@ -130,7 +130,7 @@ class CubesPlugin:
 
     def _position(self, letter: str, color: str) -> Any:
         pos = self.scene.cubes.get((letter, color))
-        return list(pos) if pos is not None and on_table(pos) else pos
+        return list(pos) if pos is not None else None
 
     def _message(self, key: Any) -> CubeMessage | None:
         if key is None:
