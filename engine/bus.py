@@ -102,7 +102,8 @@ class Bus:
         self.transport.send(topic, message)
 
     def subscribe(self, topic: str, callback: Subscriber) -> None:
-        """Call ``callback(topic, message)`` for each message on ``topic`` ("*": every topic)."""
+        """Call ``callback(topic, message)`` for each message on ``topic`` ("*": every topic,
+        called before the subscribers of the topic)."""
         if topic == "*":
             self._wildcard.append(callback)
             return
@@ -125,8 +126,10 @@ class Bus:
         subscribers = self._subscribers
         wildcard = self._wildcard
         for topic, message in batch:
-            for callback in subscribers[topic]:
-                callback(topic, message)
+            # "*" first: the workstation keeps the blackboard, so every topic subscriber
+            # already sees this message there
             for callback in wildcard:
+                callback(topic, message)
+            for callback in subscribers[topic]:
                 callback(topic, message)
         return len(batch)

@@ -81,7 +81,7 @@ def test_live_view_shows_the_session_in_80x24():
         assert node in text
     assert "▶ timeout 3s" in text
     assert "·A·B·C·R·S·T" in text                     # the cubes of ws1's table
-    assert "cubes ✓ robot ✓" in text
+    assert "core ✓ scene ✓" in text
     assert "listening -> understood  (intent)" in text
 
 
@@ -91,7 +91,7 @@ def test_live_view_shows_signed_in_ready_after_the_command():
     play(engine, 5.0)
     text = screen(view)
     assert "signed_in.ready" in text
-    assert "publish cube_action" in text
+    assert "executing -> ready  (robot_state)" in text
 
 
 def test_failed_plugin_and_panels_are_shown_in_isolation():

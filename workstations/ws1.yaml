@@ -2,6 +2,8 @@ workstation: ws1
 description: WS1 of the RoSA paper (4.1) — letter cubes on a 2.5 cm grid and a UR5e cobot
 rate: 30
 plugins:
+  - use: scene
+    config: {scene: ../scenes/ws1_table.yaml, calibration: ../calibration/ws1.yaml}
   - use: cubes
     config: {scene: ../scenes/ws1_table.yaml}
   - use: robot

@@ -1,0 +1,132 @@
+"""The scene module as an engine plugin: the table, its calibration and the projector.
+
+It reads the scene file and, if given, the calibration file when the workstation loads (a
+bad calibration is refused then, with its reason).  While running it keeps the latest
+skeleton and pointing spot as scene objects, turns the spot and the selection into the
+projector's feedback frame (paper 5.1.3, Figure 5) on topic ``projector``, and renders that
+frame through the calibration to a PNG on request (action ``save_projector``).  The view
+shows the frame as a one-line summary.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rosa.engine import hookimpl
+from rosa.engine.actions import ActionSpec
+from rosa.engine.errors import PluginError, RosaError
+from rosa.engine.messages import Body, ProjectorFrame, Selection, Spot
+
+from .scenefile import load_scene_file
+
+
+class ScenePlugin:
+    def __init__(self) -> None:
+        self.context: Any = None
+        self.calibration: Any = None
+        self.frame = ProjectorFrame()
+        self.feedback = True
+
+    @hookimpl
+    def rosa_config_schema(self) -> dict:
+        return {
+            "type": "object", "additionalProperties": False, "required": ["scene"],
+            "properties": {
+                "scene": {"type": "string", "description": "scene file: grid, robot base, cubes"},
+                "calibration": {"type": "string", "description": "calibration file (projector, robot)"},
+                "feedback": {"type": "boolean",
+                             "description": "draw the spot and selection on the projector (default true)"},
+            },
+        }
+
+    @hookimpl
+    def rosa_configure(self, config: dict, context: Any) -> None:
+        self.context = context
+        self.scene = load_scene_file(context.path(config["scene"]))
+        self.feedback = config.get("feedback", True)
+        if "calibration" in config:
+            try:
+                from .calibfile import load_calibration
+            except ImportError as exc:
+                raise PluginError(f"calibration needs OpenCV (the 'robot' extra): {exc}") from None
+            self.calibration = load_calibration(context.path(config["calibration"]))
+
+    @hookimpl
+    def rosa_blackboard(self) -> dict[str, Any]:
+        return {"projector_summary": "projector: dark"}
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["spot", "selection", "projector"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: Any) -> None:
+        if topic == "projector":
+            self.frame = message
+            self.context.blackboard.set("projector_summary", self._summary())
+        elif self.feedback and isinstance(message, (Spot, Selection)):
+            self.context.publish("projector", self._frame_for())
+
+    def _frame_for(self) -> ProjectorFrame:
+        from .projector import frame_for
+
+        bb = self.context.blackboard
+        spot, selection = bb.get("spot"), bb.get("selection")
+        return frame_for(spot, selected=self._cube_under(spot), selection=selection)
+
+    def _cube_under(self, spot: Spot | None) -> Any:
+        """The cube (from the cube module's ``scene`` key) whose top covers the spot's cell."""
+        if spot is None:
+            return None
+        half = self.scene.grid.span / 2
+        best = None
+        for cube in self.context.blackboard.get("scene") or ():
+            pos = cube.position
+            if isinstance(pos, tuple) and 0 < pos[2] < 99 and \
+                    abs(pos[0] - spot.cell[0]) <= half and abs(pos[1] - spot.cell[1]) <= half:
+                if best is None or pos[2] > best.position[2]:
+                    best = cube
+        return best
+
+    def _summary(self) -> str:
+        from .projector import summary
+
+        return summary(self.frame)
+
+    @hookimpl
+    def rosa_actions(self) -> dict[str, ActionSpec]:
+        return {"save_projector": ActionSpec(
+            self._save, {"type": "object", "required": ["path"], "additionalProperties": False,
+                         "properties": {"path": {"type": "string"}}},
+            primary="path", description="render the projector's current frame to a PNG")}
+
+    def _save(self, ctx: Any, path: str) -> bool:
+        if self.calibration is None:
+            raise PluginError("save_projector needs a 'calibration' file in the scene plugin's config")
+        from .projector import render_frame, save_png
+
+        try:
+            # the latest frame on the bus, which the blackboard has before any plugin does
+            frame = self.context.blackboard.get("projector") or self.frame
+            image = render_frame(frame, self.calibration, self.scene.grid)
+            save_png(image, self.context.path(path))
+        except RosaError:
+            raise
+        except OSError as exc:
+            raise PluginError(f"cannot write {path}: {exc}") from None
+        ctx.log(f"projector frame saved to {path}")
+        return True
+
+    @hookimpl
+    def rosa_conditions(self) -> dict[str, Any]:
+        return {"snap": lambda point: list(self.scene.grid.snap(point[0], point[1])) if point else None,
+                "joint": self._joint}
+
+    def _joint(self, name: str) -> Any:
+        body = self.context.blackboard.get("body")
+        joint = body.joint(name) if isinstance(body, Body) else None
+        return list(joint.position) if joint else None
+
+    @hookimpl
+    def rosa_trace_panels(self) -> dict[str, Any]:
+        return {"projector": self._summary}
