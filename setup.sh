@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Set up the RoSA engine in ./.venv: the Debian packages it needs, then the Python packages.
+#   ./setup.sh          the engine with its built-in plugins (MuJoCo robot, OpenCV)
+#   ./setup.sh --test   the same, installed editable, plus the test tools
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian packages: EGL and Mesa for MuJoCo's offscreen rendering without a display.
+debs=(libegl1 libgl1-mesa-dri libegl-mesa0)
+missing=()
+for p in "${debs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "setup: installing ${missing[*]}"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  else
+    echo "setup: please install the Debian packages: ${missing[*]} (sudo apt-get install ${missing[*]})" >&2
+  fi
+fi
+
+[ -x .venv/bin/python ] || python3 -m venv .venv
+pip=(.venv/bin/pip install -q --disable-pip-version-check)
+if [ "${1:-}" = "--test" ]; then
+  "${pip[@]}" -e '.[robot,test]'
+else
+  "${pip[@]}" '.[robot]'
+fi
+echo "setup: ready — .venv/bin/rosa-engine"
