@@ -96,6 +96,15 @@ class BenchError(RuntimeError):
     """The engine is not in the state a measurement needs: the figure would mean nothing."""
 
 
+def dry(loaded):
+    """ws1 with its robot on the dry-run backend: this script measures the engine, and
+    benchmarks/robot_sim.py measures the physics."""
+    robot = loaded.host.plugins.get("robot")
+    if robot is not None:
+        robot.config = {**robot.config, "backend": "dryrun"}
+    return loaded
+
+
 def need(ok: bool, what: str) -> None:
     if not ok:
         raise BenchError(what)
@@ -132,7 +141,7 @@ class Station:
     """ws1 on a SimClock, ticked at 30 Hz with attention at 10 Hz, each tick timed."""
 
     def __init__(self, trace: bool, clock: Any = None) -> None:
-        self.loaded = load_workstation(WS1, clock or SimClock())
+        self.loaded = dry(load_workstation(WS1, clock or SimClock()))
         self.engine = Engine(self.loaded)
         self.runtime = self.loaded.runtime
         self.clock = self.engine.clock
@@ -434,7 +443,7 @@ def bench_tree(sizes: Sizes) -> dict[str, float]:
 
 def bench_loop(sizes: Sizes) -> float:
     """µs per iteration of Engine.run's loop itself (sim clock, tick stubbed out)."""
-    loaded = load_workstation(WS1, SimClock())
+    loaded = dry(load_workstation(WS1, SimClock()))
     engine = Engine(loaded)
     engine.start()
     engine.tick = lambda: None  # type: ignore[method-assign]

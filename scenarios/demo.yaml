@@ -2,10 +2,11 @@ scenario: demo — a known user signs in and moves a cube by voice and pointing
 description: >
   Alice walks up, is recognised, says the wake word and "put the black A there" while
   pointing at cell (10, 6); the engine fills "spot" from the pointing gesture and sends a
-  CubeAction.  Then she looks away for good and is signed out.
-duration: 14s
+  CubeAction; the cube logic checks it and the arm moves the cube (in MuJoCo). Then
+  she looks away for good and is signed out.
+duration: 20s
 steps:
-  - {at: 0.5s, every: 0.2s, until: 9s, topic: attention,
+  - {at: 0.5s, every: 0.2s, until: 14s, topic: attention,
      message: {person_id: 1, score: 0.92, attentive: true}}
   - {at: 1.2s, topic: face,
      message: {box: [300, 120, 380, 210], landmarks: [[320, 150], [360, 150], [340, 170], [325, 190], [355, 190]],
@@ -21,13 +22,15 @@ expect:
   - {at: 2s, state: {session: signed_in.ready}, blackboard: {user_name: Alice}}
   - {at: 3.3s, state: {session: signed_in.listening}}
   - at: 5s
-    state: {session: signed_in.ready}
+    state: {session: signed_in.executing}
     published:
       topic: cube_action
       match:
         source: {letter: A, color: black, position: null}
         destination: {letter: null, color: null, position: [10.0, 6.0, 1.0]}
+  - at: 13s
+    state: {session: signed_in.ready}
+    expr: "cube_position('A', 'black') == [10, 6, 1] and max_cube_error_mm() < 5"
   - published: {topic: say, match: {text: "Hello Alice"}}
   - state: {session: idle}
   - entered: {session: [idle, identifying, signed_in.ready, signed_in.listening, signed_in.understood, signed_in.executing, signed_in.ready, idle]}
-  - expr: "cube_position('A', 'black') == [10, 6, 1]"

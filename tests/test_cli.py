@@ -55,7 +55,7 @@ def test_trace_file_has_every_event_with_sim_time(tmp_path, capsys):
     kinds = {e["kind"] for e in events}
     assert {"message", "transition", "enter", "exit", "tree", "action", "blackboard", "expect"} <= kinds
     assert all("t" in e for e in events)
-    assert events[-1]["t"] <= 14.0
+    assert events[-1]["t"] <= 20.0
 
 
 def test_check_reports_ok_and_errors(capsys, tmp_path):

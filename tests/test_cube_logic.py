@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from rosa.engine.messages import IN_GRIPPER, WITH_USER, CubeAction, CubeMessage
 from rosa.plugins.cubes.logic import Refused, apply_plan, plan, put_everything_back
 from rosa.plugins.cubes.scene import CubeScene
@@ -13,7 +12,7 @@ GRID = Grid(cell=0.025, columns=40, rows=24, cube=0.05)
 
 
 def scene(*cubes):
-    return CubeScene.from_cubes(GRID, [CubeMessage(letter=l, color=c, position=p) for l, c, p in cubes])
+    return CubeScene.from_cubes(GRID, [CubeMessage(letter=ch, color=c, position=p) for ch, c, p in cubes])
 
 
 def cube(letter=None, color=None, position=None):

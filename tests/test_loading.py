@@ -65,7 +65,7 @@ def test_shipped_demo_scenario_loads():
     loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
     scenario = load_scenario(REPO / "scenarios/demo.yaml", loaded.registry, loaded.known_events())
     assert scenario.steps[0].topic == "attention"
-    assert scenario.duration == 14.0
+    assert scenario.duration == 20.0
     assert len(scenario.expectations) == 7
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from helpers import REPO, engine_for, step, write
-
 from rosa.engine.messages import CubeAction, CubeMessage, RobotAction
 from rosa.plugins.robot.backend import Progress
 from rosa.plugins.robot.dryrun import DryRunBackend

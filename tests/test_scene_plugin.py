@@ -5,7 +5,6 @@ from __future__ import annotations
 import cv2
 import pytest
 from helpers import REPO, engine_for, step, write
-
 from rosa.engine.clock import SimClock
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Spot

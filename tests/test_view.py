@@ -88,7 +88,7 @@ def test_live_view_shows_the_session_in_80x24():
 def test_live_view_shows_signed_in_ready_after_the_command():
     engine = engine_at(0)
     view = listening(LiveView(engine, small_console()))
-    play(engine, 5.0)
+    play(engine, 12.0)                 # the arm has moved the cube by then
     text = screen(view)
     assert "signed_in.ready" in text
     assert "executing -> ready  (robot_state)" in text

@@ -7,7 +7,7 @@ plugins:
   - use: cubes
     config: {scene: ../scenes/ws1_table.yaml}
   - use: robot
-    config: {backend: dryrun, scene: ../scenes/ws1_table.yaml}
+    config: {backend: mujoco, scene: ../scenes/ws1_table.yaml}
 blackboard:
   user: null
   user_name: ""

@@ -1,0 +1,43 @@
+"""The three study tasks of paper section 6, end to end in MuJoCo through the shipped ws1.
+
+Each scenario sends CubeActions to the cube logic, the simulated UR5e carries them out, and
+the scenario ends 2 s after the arm is idle with every cube measured in physics within 5 mm
+of where it should be.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+pytest.importorskip("mujoco")
+
+from helpers import REPO  # noqa: E402
+from rosa.engine.cli import main  # noqa: E402
+
+
+@pytest.mark.parametrize("scenario", ["task1_handover", "task2_spell_rosa", "task3_pyramid"])
+def test_study_task_in_physics(scenario, capsys):
+    code = main([str(REPO / "workstations/ws1.yaml"), "--scenario",
+                 str(REPO / f"scenarios/{scenario}.yaml"), "--view", "none"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "expectations met" in out
+
+
+def test_pyramid_stands_and_every_cube_is_within_5_mm():
+    from rosa.engine.clock import SimClock
+    from rosa.engine.loop import Engine
+    from rosa.engine.scenario import load_scenario, run_scenario
+    from rosa.engine.workstation import load_workstation
+
+    loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
+    engine = Engine(loaded)
+    scenario = load_scenario(REPO / "scenarios/task3_pyramid.yaml", loaded.registry,
+                             loaded.known_events())
+    outcomes = run_scenario(engine, scenario)
+    assert all(o.ok for o in outcomes), [o.message for o in outcomes]
+    robot = loaded.host.plugins["robot"]
+    top = robot.backend.measured_cubes()[("T", "black")]
+    assert top[2] > 0.11                      # level 3: its centre is 12.5 cm up, still there
+    errors = {k: robot.cube_error_mm(*k) for k in robot.expected}
+    assert max(e for e in errors.values() if e is not None) < 5
