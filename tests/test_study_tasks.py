@@ -41,3 +41,31 @@ def test_pyramid_stands_and_every_cube_is_within_5_mm():
     assert top[2] > 0.11                      # level 3: its centre is 12.5 cm up, still there
     errors = {k: robot.cube_error_mm(*k) for k in robot.expected}
     assert max(e for e in errors.values() if e is not None) < 5
+
+
+def test_snapshot_action_renders_the_simulated_table(tmp_path):
+    import cv2
+    from helpers import engine_for, step, write
+
+    write(tmp_path, "c.yaml", """
+        statechart: c
+        initial: a
+        states:
+          a:
+            on:
+              robot_state:
+                target: b
+                actions: [{snapshot: {path: table.png, camera: table_top}}]
+          b: {}
+        """)
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: t
+        plugins:
+          - use: robot
+            config: {{backend: mujoco, scene: {REPO}/scenes/ws1_table.yaml}}
+        charts: [c.yaml]
+        """)
+    engine, rec, clock = engine_for(ws)
+    step(engine, clock, 0.2)
+    image = cv2.imread(str(tmp_path / "table.png"))
+    assert image is not None and image.std() > 10          # a real picture, not a blank one

@@ -115,6 +115,26 @@ class RobotPlugin:
         self.context.publish("robot_state", state)
 
     @hookimpl
+    def rosa_actions(self) -> dict[str, Any]:
+        from rosa.engine.actions import ActionSpec
+
+        return {"snapshot": ActionSpec(
+            self._snapshot, {"type": "object", "required": ["path"], "additionalProperties": False,
+                             "properties": {"path": {"type": "string"},
+                                            "camera": {"enum": ["overview", "table_top"]}}},
+            primary="path", description="render the simulated table to a PNG (mujoco backend)")}
+
+    def _snapshot(self, ctx: Any, path: str, camera: str = "overview") -> None:
+        save = getattr(self.backend, "save_png", None)
+        if save is None:
+            raise PluginError(f"the {self.backend.name} backend has no camera to render")
+        try:
+            save(self.context.path(path), camera=camera)
+        except RuntimeError as exc:     # no offscreen OpenGL: the backend says what to install
+            raise PluginError(str(exc)) from None
+        ctx.log(f"table rendered to {path}")
+
+    @hookimpl
     def rosa_conditions(self) -> dict[str, Any]:
         return {"robot_idle": lambda: self.queue is not None and self.queue.current is None
                 and not self.queue.pending,
