@@ -38,21 +38,20 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import gc
-import os
-import platform
-import shlex
 import statistics
-import subprocess
 import sys
 import time
 from collections.abc import Callable
 from datetime import UTC, datetime
-from importlib.metadata import version
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from typing import Any
 
 import py_trees
+import report  # noqa: E402
 from py_trees.common import Status
+from report import command, machine, progress, revision, verdict  # noqa: E402
 from rosa.engine.bus import Bus
 from rosa.engine.clock import SimClock
 from rosa.engine.loop import Engine
@@ -108,10 +107,6 @@ def dry(loaded):
 def need(ok: bool, what: str) -> None:
     if not ok:
         raise BenchError(what)
-
-
-def progress(text: str) -> None:
-    print(text, file=sys.stderr, flush=True)
 
 
 def with_timestamp(message: Any, t: float) -> Any:
@@ -594,45 +589,6 @@ def bench_bus(sizes: Sizes) -> float:
 
 # -- report --------------------------------------------------------------------------
 
-def machine() -> str:
-    cpu = platform.processor()
-    if not cpu:
-        try:
-            for line in Path("/proc/cpuinfo").read_text().splitlines():
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-        except OSError:
-            pass
-    cpu = cpu or platform.machine()
-    return (f"{cpu} ({platform.machine()}), {os.cpu_count()} CPUs, "
-            f"{platform.python_implementation()} {platform.python_version()}, "
-            f"py_trees {version('py_trees')}, transitions {version('transitions')}")
-
-
-def revision() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
-                             capture_output=True, timeout=5)
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return out.stdout.strip() or "unknown"
-
-
-def command() -> str:
-    exe = sys.executable
-    try:
-        rel = os.path.relpath(exe)
-        exe = rel if not rel.startswith("..") else exe
-    except ValueError:
-        pass
-    return shlex.join([exe, *sys.argv])
-
-
-def verdict(ok: bool) -> str:
-    return "PASS" if ok else "MISS"
-
-
 def rows(r: dict) -> list[tuple[str, str, str, str]]:
     t, tree = r["ticks"], r["tree"]
     out = []
@@ -676,24 +632,11 @@ def notes(r: dict) -> list[str]:
 
 
 def text_report(r: dict) -> str:
-    table = rows(r)
-    header = ("figure", "measured", "target", "result")
-    widths = [max(len(row[i]) for row in [header, *table]) for i in range(4)]
-    line = "  ".join("-" * w for w in widths)
-    fmt = lambda row: "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()  # noqa: E731
-    out = [f"engine_tick — {r['date']}", f"machine: {r['machine']}",
-           f"command: {r['command']}  (git {r['revision']})", "",
-           fmt(header), line, *map(fmt, table), "", *notes(r)]
-    return "\n".join(out)
+    return report.text_report("engine_tick", r, rows(r), notes(r))
 
 
 def markdown_report(r: dict) -> str:
-    out = [f"- machine: {r['machine']}", f"- command: `{r['command']}` (git {r['revision']})",
-           f"- date: {r['date']}", "",
-           "| figure | measured | target | result |", "|---|---|---|---|"]
-    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows(r)]
-    out += [""] + [f"- {n}" for n in notes(r)]
-    return "\n".join(out)
+    return report.markdown_report(r, rows(r), notes(r))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -725,7 +668,7 @@ def main(argv: list[str] | None = None) -> int:
     r["cpu"] = (r["ticks"][worst][0] + r["loop"]) * 1e-6 * RATE * 100.0
     r["elapsed"] = time.perf_counter() - started
     r["date"] = datetime.now(UTC).strftime("%a %b %d %H:%M:%S UTC %Y")
-    r["machine"] = machine()
+    r["machine"] = machine("py_trees", "transitions")
     r["command"] = command()
     r["revision"] = revision()
     print(markdown_report(r) if args.markdown else text_report(r))

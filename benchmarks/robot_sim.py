@@ -31,17 +31,16 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
-import platform
-import shlex
 import statistics
-import subprocess
 import sys
 import time
 from datetime import UTC, datetime
-from importlib.metadata import version
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy as np
+import report  # noqa: E402
+from report import command, machine, progress, revision, verdict  # noqa: E402
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -53,10 +52,6 @@ TARGET_SPEED = 5.0           # simulated seconds per wall second
 PYRAMID = [((10, 8, 1), (16, 20, 1), ("A", "black")), ((14, 8, 1), (18, 20, 1), ("B", "black")),
            ((18, 8, 1), (20, 20, 1), ("C", "black")), ((14, 14, 1), (17, 20, 2), ("E", "white")),
            ((18, 14, 1), (19, 20, 2), ("M", "white")), ((30, 8, 1), (18, 20, 3), ("T", "black"))]
-
-
-def progress(text: str) -> None:
-    print(text, file=sys.stderr, flush=True)
 
 
 class Station:
@@ -182,45 +177,6 @@ def bench_ik() -> dict:
     return out
 
 
-def machine() -> str:
-    cpu = platform.processor()
-    if not cpu:
-        try:
-            for line in Path("/proc/cpuinfo").read_text().splitlines():
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-        except OSError:
-            pass
-    cpu = cpu or platform.machine()
-    return (f"{cpu} ({platform.machine()}), {os.cpu_count()} CPUs, "
-            f"{platform.python_implementation()} {platform.python_version()}, "
-            f"mujoco {version('mujoco')}, numpy {version('numpy')}")
-
-
-def revision() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
-                             capture_output=True, timeout=5)
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return out.stdout.strip() or "unknown"
-
-
-def command() -> str:
-    exe = sys.executable
-    try:
-        rel = os.path.relpath(exe)
-        exe = rel if not rel.startswith("..") else exe
-    except ValueError:
-        pass
-    return shlex.join([exe, *sys.argv])
-
-
-def verdict(ok: bool) -> str:
-    return "PASS" if ok else "MISS"
-
-
 def rows(r: dict) -> list[tuple[str, str, str, str]]:
     sp, py, ik = r["speed"], r["pyramid"], r["ik"]
     walls = py["walls"]
@@ -261,26 +217,11 @@ def notes(r: dict) -> list[str]:
 
 
 def text_report(r: dict) -> str:
-    table = rows(r)
-    header = ("figure", "measured", "target", "result")
-    widths = [max(len(row[i]) for row in [header, *table]) for i in range(4)]
-    line = "  ".join("-" * w for w in widths)
-
-    def fmt(row: tuple[str, ...]) -> str:
-        return "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()
-    out = [f"robot_sim — {r['date']}", f"machine: {r['machine']}",
-           f"command: {r['command']}  (git {r['revision']})", "",
-           fmt(header), line, *map(fmt, table), "", *notes(r)]
-    return "\n".join(out)
+    return report.text_report("robot_sim", r, rows(r), notes(r))
 
 
 def markdown_report(r: dict) -> str:
-    out = [f"- machine: {r['machine']}", f"- command: `{r['command']}` (git {r['revision']})",
-           f"- date: {r['date']}", "",
-           "| figure | measured | target | result |", "|---|---|---|---|"]
-    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows(r)]
-    out += [""] + [f"- {n}" for n in notes(r)]
-    return "\n".join(out)
+    return report.markdown_report(r, rows(r), notes(r))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -311,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
     r["min_radius"] = ArmIK.__dataclass_fields__["min_radius"].default
     r["elapsed"] = time.perf_counter() - started
     r["date"] = datetime.now(UTC).strftime("%a %b %d %H:%M:%S UTC %Y")
-    r["machine"], r["command"], r["revision"] = machine(), command(), revision()
+    r["machine"], r["command"], r["revision"] = machine("mujoco", "numpy"), command(), revision()
     print(markdown_report(r) if args.markdown else text_report(r))
     return 0
 
