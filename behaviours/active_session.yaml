@@ -1,12 +1,17 @@
 statechart: session
 description: >
-  The Active Session of RoSA (paper 5.8, Figure 16): idle until someone is attentive,
-  identify them by face, sign them in, then take commands until attention is lost.
+  The Active Session of RoSA (paper 5.8, Figure 16): idle until someone is attentive;
+  identify them by face, bound to their tracked body; sign a known person in, greet them by
+  name with a nod of the robot, and run the tutorial on their first visit; then take
+  commands (wake word -> listening -> understood -> executing -> ready) with dialogue
+  repair, until attention or the face is lost for longer than a short glance away.
 initial: idle
 states:
+
   idle:
     enter:
-      - set: {user: null, user_name: "", intent_pending: null}
+      - set: {user: null, user_name: "", session_body: -1, pending: null, retries: 0,
+              gesture_paused: false, unknown_faces: 0, last_attentive: null, last_face: null}
       - screen: {text: "Step up to the table to start"}
     on:
       attention:
@@ -14,13 +19,16 @@ states:
         guard: "event.attentive"
         actions:
           - set: {last_attentive: "=now"}
+      intent:
+        actions:
+          - log: "=\"ignored '\" + event.text + \"': nobody is signed in\""
 
   identifying:
-    description: attentive, but no identity yet
+    description: someone is attentive, but no identity yet
     enter:
       - screen: {text: "Authentication running", icons: [camera]}
     after:
-      8s: unknown_person
+      12s: idle
     on:
       attention:
         guard: "event.attentive"
@@ -29,66 +37,286 @@ states:
       attention_lost: idle
       face:
         - target: signed_in
-          guard: "event.identity >= 0"
+          guard: "event.identity >= 0 and user_known(event.identity) and attentive(body_of(event))"
+        - target: unknown_person
+          guard: "not user_known(event.identity) and attentive(body_of(event)) and unknown_faces >= 4"
+        - guard: "not user_known(event.identity) and attentive(body_of(event))"
           actions:
-            - set: {user: "=event.identity", user_name: "=event.name"}
-            - say: "=\"Hello \" + event.name"
+            - increment: unknown_faces
+      intent:
+        actions:
+          - log: "=\"ignored '\" + event.text + \"': nobody is signed in yet\""
 
   unknown_person:
     enter:
-      - say: "I do not know you yet. Please register at workstation 2."
-      - screen: {text: "Please register at workstation 2"}
-    after:
-      6s: idle
-
-  signed_in:
-    tree: commands
-    enter:
-      - screen: {text: "=\"Signed in: \" + user_name", user: "=user_name"}
-    exit:
-      - say: "=\"Goodbye \" + user_name"
+      - say: "Hello! I do not know you yet. Please register at workstation 2, then come back."
+      - screen: {text: "Please register at workstation 2", icons: [register]}
     on:
       attention:
         guard: "event.attentive"
         actions:
           - set: {last_attentive: "=now"}
       attention_lost: idle
-    initial: ready
+      face:
+        target: signed_in
+        guard: "event.identity >= 0 and user_known(event.identity) and attentive(body_of(event))"
+
+  signed_in:
+    description: entered on the face event of a known, attentive person
+    enter:
+      - set: {user: "=event.identity", user_name: "=user_name(event.identity)",
+              session_body: "=body_of(event)", last_face: "=now", last_attentive: "=now",
+              retries: 0}
+      - user_signed_in: "=event.identity"
+      - say: "=\"Hello \" + user_name + \"!\""
+      - publish: {topic: robot_action, message: {mode: greet}}
+      - screen: {text: "=\"Signed in: \" + user_name", user: "=user_name"}
+    exit:
+      - save_state: [wake_word_required]
+      - user_signed_out
+      - say: "=\"Goodbye \" + user_name + \".\""
+    on:
+      attention:
+        guard: "event.attentive and (event.person_id == session_body or session_body < 0)"
+        actions:
+          - set: {last_attentive: "=now"}
+      face:
+        guard: "event.identity == user"
+        actions:
+          - set: {last_face: "=now"}
+      attention_lost: idle
+      face_lost: idle
+    initial: routing
     states:
-      ready:
-        on:
-          wake_word:
-            target: listening
-      listening:
+
+      routing:
+        description: first visit -> the tutorial, where it stopped; else straight to work
         enter:
-          - screen: {text: "Listening", icons: [listening], user: "=user_name"}
-        after:
-          6s: ready
+          - raise: route
         on:
-          utterance:
-            - guard: "not event.final"
-              actions:
-                - screen: {text: "Listening", icons: [listening], transcript: "=event.text",
-                           user: "=user_name"}
+          route:
+            - target: active
+              guard: "tutorial_done(user)"
+            - target: tutorial.pointing
+              guard: "progress_step(user, 'tutorial') == 'pointing'"
+            - target: tutorial.voice
+              guard: "progress_step(user, 'tutorial') == 'voice'"
+            - target: tutorial
+
+      tutorial:
+        description: RoSA introduces itself, then one voice command and one pointing selection
+        initial: intro
+        states:
+          intro:
+            enter:
+              - say: "I am RoSA, your robot assistant. Let me show you how we work together."
+              - save_progress: {kind: tutorial, step: intro}
+            after:
+              4s: voice
+          voice:
+            enter:
+              - say: "First a voice command. Say hey rosa, then for example: give me the black T."
+              - save_progress: {kind: tutorial, step: voice}
+              - screen: {text: "Tutorial 1/2: say 'hey rosa', then a command", icons: [listening]}
+            after:
+              20s:
+                - target: voice
+                  guard: "retries < max_retries"
+                  actions:
+                    - increment: retries
+                - target: pointing
+                  actions:
+                    - say: "Let us try pointing instead."
+            on:
+              intent:
+                target: pointing
+                guard: "is_cube_op(event) and from_session(event)"
+                actions:
+                  - say: "Well done, I understood you."
+                  - set: {retries: 0}
+          pointing:
+            enter:
+              - say: "Now point at a cube with your arm and hold still until the frame closes."
+              - save_progress: {kind: tutorial, step: pointing}
+              - screen: {text: "Tutorial 2/2: point at a cube and hold", icons: [pointing]}
+            after:
+              20s:
+                - target: pointing
+                  guard: "retries < max_retries"
+                  actions:
+                    - increment: retries
+                - target: finished
+            on:
+              selection:
+                target: finished
+                guard: "from_session(event)"
+                actions:
+                  - say: "Perfect, you selected a cube."
+          finished:
+            enter:
+              - save_progress: {kind: tutorial, step: done}
+              - say: "That is all. Say hey rosa whenever you need me."
+              - set: {retries: 0}
+            after:
+              1s: active
+
+      active:
+        description: taking commands; stop, cancel and no work in every state below
+        initial: ready
+        on:
           intent:
-            target: understood
-            actions:
-              - set: {intent_pending: "=event"}
-      understood:
-        on:
-          command_sent: executing
-          command_refused: ready
-      executing:
-        description: the cube logic checks the command, then the robot moves
-        on:
-          cube_refused:
-            target: ready
-            actions:
-              - say: "=event.reason"
-          robot_state:
-            - target: ready
-              guard: "event.state == 'ready' and len(event.queue) == 0 and event.current == null"
-            - target: ready
-              guard: "event.state == 'error'"
+            - guard: "not from_session(event)"
               actions:
-                - say: "=\"Sorry, \" + event.message"
+                - log: "=\"ignored '\" + event.text + \"' from body \" + str(event.speaker) + \": not the signed-in person\""
+            - target: ready
+              guard: "event.name == 'stop'"
+              actions:
+                - publish: {topic: robot_action, message: {mode: abort}}
+                - say: "Stopping."
+                - set: {pending: null, retries: 0}
+            - target: ready
+              guard: "event.name in ['cancel', 'no']"
+              actions:
+                - publish: {topic: robot_action, message: {mode: abort}}
+                - say: "OK, cancelled."
+                - set: {pending: null, retries: 0}
+            - target: idle
+              guard: "event.name == 'logout'"
+            - guard: "event.name == 'help'"
+              actions:
+                - say: "Say hey rosa, then a command such as: put the black A on the white E. You can point at cubes and places."
+            - guard: "event.name == 'repeat' and say != null"
+              actions:
+                - say: "=say.text"
+        states:
+
+          ready:
+            enter:
+              - screen: {text: "=\"Ready, \" + user_name", icons: [pointing], user: "=user_name"}
+            on:
+              wake_word:
+                target: listening
+                guard: "from_session(event) and attentive(session_body)"
+              intent:
+                target: understood
+                guard: "not wake_word_required and from_session(event) and is_cube_op(event) and attentive(session_body)"
+                actions:
+                  - set: {pending: "=command_from(event)", retries: 0}
+
+          listening:
+            enter:
+              - screen: {text: "Listening", icons: [listening], user: "=user_name"}
+            after:
+              8s:
+                target: ready
+                actions:
+                  - say: "I did not hear a command."
+            on:
+              utterance:
+                - guard: "not event.final"
+                  actions:
+                    - screen: {text: "Listening", icons: [listening], transcript: "=event.text",
+                               user: "=user_name"}
+              intent:
+                - target: understood
+                  guard: "from_session(event) and is_cube_op(event)"
+                  actions:
+                    - set: {pending: "=command_from(event)", retries: 0}
+                - target: ready
+                  guard: "from_session(event) and event.name == 'unknown'"
+                  actions:
+                    - say: "=\"Sorry, I did not understand '\" + event.text + \"'. You can say for example: give me the black T.\""
+
+          understood:
+            description: the fusion tree fills in "spot" and decides; it raises what comes next
+            tree: fusion
+            on:
+              command_sent: executing
+              ask: asking
+              confirm: confirming
+
+          asking:
+            description: a missing or ambiguous part of the command, asked as a question
+            enter:
+              - say: "=question"
+              - screen: {text: "=question", icons: [listening, pointing], user: "=user_name"}
+            after:
+              8s:
+                - target: asking
+                  guard: "retries < max_retries"
+                  actions:
+                    - increment: retries
+                - target: ready
+                  actions:
+                    - say: "I will stop waiting. Tell me again when you are ready."
+                    - set: {pending: null, retries: 0}
+            on:
+              intent:
+                - target: understood
+                  guard: "from_session(event) and event.name not in ['stop', 'cancel', 'no', 'logout', 'help', 'repeat']"
+                  actions:
+                    - set: {pending: "=answer(pending, ask_slot, event)"}
+              selection:
+                target: understood
+                guard: "from_session(event)"
+                actions:
+                  - set: {pending: "=fill(pending, ask_slot, event.cell)"}
+
+          confirming:
+            description: "understood with low confidence: nothing moves before a yes"
+            enter:
+              - say: "=question"
+              - screen: {text: "=question", icons: [listening], user: "=user_name"}
+            after:
+              8s:
+                - target: confirming
+                  guard: "retries < max_retries"
+                  actions:
+                    - increment: retries
+                - target: ready
+                  actions:
+                    - say: "I did not hear yes or no, so I did nothing."
+                    - set: {pending: null, retries: 0}
+            on:
+              intent:
+                - target: executing
+                  guard: "from_session(event) and event.name == 'yes'"
+                  actions:
+                    - publish: {topic: cube_action, message: "=cube_action(pending)"}
+                - target: ready
+                  guard: "from_session(event) and event.name == 'no'"
+                  actions:
+                    - say: "OK, I will not do that."
+                    - set: {pending: null, retries: 0}
+
+          executing:
+            description: "the cube logic checks the command, then the robot moves; pointing is paused"
+            enter:
+              - set: {gesture_paused: true}
+              - screen: {text: "=describe(pending)", icons: [robot], user: "=user_name"}
+            exit:
+              - set: {gesture_paused: false}
+            on:
+              cube_refused:
+                - target: asking
+                  guard: "event.kind == 'ambiguous'"
+                  actions:
+                    - set: {question: "=which(event)", ask_slot: "=slot_of(event)"}
+                - target: asking
+                  guard: "event.kind in ['missing_destination', 'missing_source', 'unresolved_spot']"
+                  actions:
+                    - set: {question: "=event.reason", ask_slot: "=slot_of(event)"}
+                - target: ready
+                  actions:
+                    - say: "=event.reason"
+                    - set: {pending: null, retries: 0}
+              robot_state:
+                - target: ready
+                  guard: "event.state == 'ready' and len(event.queue) == 0 and event.current == null"
+                  actions:
+                    - set: {pending: null, retries: 0}
+                - target: ready
+                  guard: "event.state == 'error'"
+                  actions:
+                    - say: "=\"Sorry, \" + event.message"
+                    - set: {pending: null, retries: 0}

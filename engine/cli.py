@@ -29,7 +29,7 @@ from .loop import Engine
 from .paths import find_file
 from .plugins import plugin_commands
 from .reload import Reloader
-from .scenario import Checker, Player, load_scenario, run_scenario
+from .scenario import Checker, Player, load_scenario, run_scenario, scenario_overrides
 from .schemas import all_schemas
 from .trace import JsonlWriter, Trace
 from .trees import plugin_node_schemas
@@ -71,7 +71,9 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
     realtime = bool(args.realtime or not args.scenario)
     clock = WallClock() if realtime else SimClock()
     trace = Trace(clock.now)
-    loaded = load_workstation(ws_path, clock, trace)
+    scenario_path = find_file(args.scenario, "scenarios") if args.scenario else None
+    overrides = scenario_overrides(scenario_path) if scenario_path else None
+    loaded = load_workstation(ws_path, clock, trace, overrides)
     engine = Engine(loaded)
     options = loaded.trace_options
     mode = args.view or options.get("view", "auto")
@@ -79,8 +81,7 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
         mode = "lines"  # as fast as possible: a live view could not be read anyway
     scenario = None
     if args.scenario:
-        scenario = load_scenario(find_file(args.scenario, "scenarios"), loaded.registry,
-                                 loaded.known_events())
+        scenario = load_scenario(scenario_path, loaded.registry, loaded.known_events())
     writer = JsonlWriter(args.trace) if args.trace else None
     if writer:
         trace.listen(writer)
@@ -161,9 +162,12 @@ def check(argv: list[str], out: Console) -> int:
     p.add_argument("workstation")
     p.add_argument("--scenario", action="append", default=[], help="also check these scenarios")
     args = p.parse_args(argv)
-    loaded = load_workstation(find_file(args.workstation, "workstations"), SimClock())
+    ws = find_file(args.workstation, "workstations")
+    loaded = load_workstation(ws, SimClock())
     for s in args.scenario:
-        load_scenario(find_file(s, "scenarios"), loaded.registry, loaded.known_events())
+        path = find_file(s, "scenarios")
+        with_overrides = load_workstation(ws, SimClock(), overrides=scenario_overrides(path))
+        load_scenario(path, with_overrides.registry, with_overrides.known_events())
     out.print(f"[green]ok[/]: workstation '{loaded.name}' — {len(loaded.host.plugins)} plugins, "
               f"{len(loaded.charts)} charts, {len(loaded.trees)} trees, "
               f"{len(loaded.registry.topics)} topics"

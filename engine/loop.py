@@ -8,7 +8,9 @@ One loop per workstation at a fixed rate (30 Hz by default).  Each tick, in orde
 2. due chart timeouts fire;
 3. the active trees tick (``run_trees`` always; a chart state's tree while it is active),
    status changes are traced and a root that finishes raises ``TREE.success``/``.failure``;
-4. plugins' ``rosa_tick`` runs.
+4. plugins' ``rosa_tick`` runs;
+5. what was published meanwhile is drained again (a few passes), so one decision's chain of
+   messages completes within the tick.
 
 The loop reads one clock.  On a :class:`SimClock` a run is as fast as the machine allows.
 """
@@ -29,6 +31,7 @@ from .trees import TreeSpec
 from .workstation import Loaded
 
 MAX_EVENTS_PER_MESSAGE = 1000
+SETTLE_PASSES = 4   # extra bus drains at the end of a tick
 
 
 class TreeRunner:
@@ -191,6 +194,12 @@ class Engine:
                 runner.tick()
         self._process_events()
         self.host.call_each("rosa_tick", now=now)
+        # What the trees and plugins published this tick is delivered within the tick, so a
+        # decision (intent -> cube action -> robot action) does not wait a tick per hop.
+        for _ in range(SETTLE_PASSES):
+            if not self.runtime.bus.transport.pending():
+                break
+            self.runtime.bus.drain()
         for hook in self.extra_tick:
             hook()
         self.ticks += 1

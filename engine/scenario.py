@@ -46,6 +46,7 @@ class Step:
     message: Any
     event: str | None
     where: Where
+    periodic: bool = False     # one of an 'every' stream
 
 
 @dataclass
@@ -64,6 +65,18 @@ class Scenario:
     expectations: list[Expectation] = field(default_factory=list)
     end_when: Expr | None = None   # stop early once true, after the last step ...
     settle: float = 0.0            # ... and this long after
+
+
+def scenario_overrides(path: str | Path) -> dict:
+    """The ``plugins:`` config a scenario merges over its workstation's, read before the
+    workstation loads (the rest of the file is checked by :func:`load_scenario`)."""
+    data = read_yaml(path)
+    root = Where(str(path), getattr(data, "line", 1))
+    Validator(SCENARIO).validate(data, root)
+    overrides = data.get("plugins") or {}
+    if overrides:
+        overrides.where = root.child("plugins", data.line_of("plugins"))  # type: ignore[attr-defined]
+    return overrides
 
 
 def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Scenario:
@@ -133,7 +146,7 @@ def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[
         times = [t0 + k * every for k in range(n + 1)]
     elif "until" in raw:
         raise ConfigError(at.child("until", raw.line_of("until")), "'until' goes with 'every'")
-    return [Step(t, topic, message, raw.get("event"), at) for t in times]
+    return [Step(t, topic, message, raw.get("event"), at, "every" in raw) for t in times]
 
 
 def _check_expectation(checks: dict, at: Where, registry: Registry) -> None:
@@ -188,7 +201,8 @@ class Player:
 
     @property
     def done(self) -> bool:
-        return self.index >= len(self.scenario.steps)
+        """Every one-off step has been played (streams may go on)."""
+        return all(s.periodic for s in self.scenario.steps[self.index:])
 
 
 class Checker:
@@ -274,7 +288,7 @@ class Checker:
 
     def _expr(self, expr: Expr):
         try:
-            value = expr.eval(self.engine.runtime.scope())
+            value = expr.eval(scope_of(self.engine))
         except RosaError as exc:
             yield False, f"expression '{expr.text}' failed: {exc}"
             return
@@ -289,6 +303,14 @@ class Checker:
             runner = self.engine.trees.get(name)
             got = runner.root.status.name if runner else None
             yield got == want, f"tree {name}: expected {want}, got {got}"
+
+
+def scope_of(engine: Engine) -> Any:
+    """What a scenario's expressions see: the blackboard, and ``state`` — the active state
+    of the workstation's chart, or ``{chart: state}`` when it has several."""
+    states = engine.states()
+    state = next(iter(states.values())) if len(states) == 1 else states
+    return engine.runtime.scope(state=state)
 
 
 def _plain(value: Any) -> Any:
@@ -327,7 +349,7 @@ def _run_until(engine: Engine, scenario: Scenario, player: Player) -> None:
         now = engine.clock.now()
         quiet = engine.runtime.bus.transport.pending() == 0   # nothing still on its way
         if state["end"] == scenario.duration and player.done and quiet and \
-                scenario.end_when.eval(engine.runtime.scope()):
+                scenario.end_when.eval(scope_of(engine)):
             state["end"] = min(scenario.duration, now + scenario.settle)
             engine.runtime.trace.emit("log", scenario.name, text=(
                 f"'{scenario.end_when.text}' holds: ending in {scenario.settle:g} s"))

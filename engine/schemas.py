@@ -278,7 +278,10 @@ SCENARIO: dict[str, Any] = {
         "scenario": {"type": "string"},
         "description": {"type": "string"},
         "duration": DURATION,
-        "end_when": {**EXPR, "description": "stop early once this is true (after the last step)"},
+        "plugins": {"type": "object", "additionalProperties": {"type": "object"},
+                    "description": "plugin name: config merged over the workstation's, e.g. "
+                                   "a throwaway users database"},
+        "end_when": {**EXPR, "description": "stop early once this is true (after the last one-off step)"},
         "settle": {**DURATION, "description": "run this long after end_when holds (default 0)"},
         "steps": {"type": "array", "items": MESSAGE_STEP},
         "expect": {"type": "array", "items": EXPECTATION},

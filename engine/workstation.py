@@ -73,8 +73,13 @@ def _where(data: Any, key: Any, parent: Where) -> Where:
     return parent.child(key if isinstance(key, int) else str(key), line_of(data, key, parent.line))
 
 
-def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None) -> Loaded:
-    """Read ``path`` and everything it names; raise ConfigError(s) naming file and line."""
+def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
+                     overrides: dict | None = None) -> Loaded:
+    """Read ``path`` and everything it names; raise ConfigError(s) naming file and line.
+
+    ``overrides`` (``{plugin name: {config key: value}}``, from a scenario's ``plugins:``)
+    are merged over the plugins' config before it is checked.
+    """
     path = Path(path)
     data = read_yaml(path)
     root = Where(str(path), getattr(data, "line", 1))
@@ -90,6 +95,14 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None)
     runtime.failed_plugins = host.failed
 
     entries = _plugins(data, root, host)
+    for name, extra in (overrides or {}).items():
+        entry = next((e for e in entries if e.name == name), None)
+        if entry is None:
+            raise ConfigError(getattr(overrides, "where", root), (
+                f"the scenario configures plugin '{name}', which workstation "
+                f"'{data['workstation']}' does not load (it loads: "
+                f"{', '.join(e.name for e in entries) or 'none'})"))
+        entry.config = {**entry.config, **extra}
     _declarations(data, root, host, registry, bus, blackboard, entries, runtime)
 
     loaded = Loaded(

@@ -8,19 +8,37 @@ plugins:
     config: {scene: ../scenes/ws1_table.yaml}
   - use: robot
     config: {backend: mujoco, scene: ../scenes/ws1_table.yaml}
+  - use: users
+  - use: interaction
 blackboard:
+  # the session
   user: null
   user_name: ""
+  session_body: -1
   last_attentive: null
-  away_limit: 3.0
-  intent_pending: null
+  last_face: null
+  unknown_faces: 0
+  pending: null
+  question: ""
+  ask_slot: source
+  retries: 0
+  gesture_paused: false
+  # settings (edit here, or per user: they are saved and restored at sign-in)
+  wake_word_required: true      # false: an attentive, signed-in user may speak without it
+  away_limit: 3.0               # seconds of inattention before sign-out
+  face_lost_limit: 6.0          # seconds without the signed-in face before sign-out
+  spot_before: 2.0              # a pointing selection counts this long before the utterance ends
+  spot_after: 1.5               # ... and this long after it
+  two_point_wait: 6.0           # seconds to wait for "this one ... there"
+  confirm_below: 0.6            # confirm commands understood with less confidence
+  max_retries: 2                # a question is asked at most 1 + max_retries times
 charts:
   - ../behaviours/active_session.yaml
 trees:
-  - ../behaviours/commands.yaml
-  - ../behaviours/attention_watch.yaml
+  - ../behaviours/fusion.yaml
+  - ../behaviours/presence.yaml
 run_trees:
-  - attention_watch
+  - presence
 trace:
   view: auto
   log_lines: 10

@@ -141,7 +141,7 @@ def resolve_destination(scene: CubeScene, msg: CubeMessage, moving: Key) -> Pos:
         pos = (bx, by, bz + 1)
         if scene.on_top_of(base):
             _refuse("occupied", f"Something already lies on the {name(base)}: "
-                                f"{_describe(scene, scene.on_top_of(base))}.")
+                                f"the {_describe(scene, scene.on_top_of(base))}.")
     x, y, z = pos
     return check_target(scene, (x, y, z), moving)
 

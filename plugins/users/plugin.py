@@ -28,6 +28,7 @@ workstation stops is signed out.
 
 from __future__ import annotations
 
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -38,11 +39,13 @@ from rosa.engine.runtime import ActionContext, Registry
 from rosa.engine.schema import suggest
 
 from .cli import main as users_command
+from .messages import Registration
 from .records import KINDS
 from .store import UserStore, UserStoreError, default_path
 
 DEFAULT_THRESHOLD = 0.45   # suits ArcFace-like embeddings; tune it for the face model in use
 DONE = "done"              # the tutorial step that means it was completed
+MEMORY = ":memory:"        # config path for a private, throwaway store
 
 
 CONFIG_SCHEMA = {
@@ -51,6 +54,12 @@ CONFIG_SCHEMA = {
         "path": {"type": "string", "minLength": 1, "default": "~/.local/share/rosa/users.sqlite",
                  "description": "users database shared by the workstations; a relative path "
                                 "starts at the workstation file's folder"},
+        "seed": {"type": "array", "description": "people added at start if not there yet",
+                 "items": {"type": "object", "additionalProperties": False, "required": ["name"],
+                           "properties": {"name": {"type": "string", "minLength": 1},
+                                          "hand": {"enum": ["left", "right"]},
+                                          "tutorial": {"type": ["string", "integer"],
+                                                       "description": "tutorial step reached"}}}},
         "identify_threshold": {"type": "number", "minimum": -1, "maximum": 1,
                                "default": DEFAULT_THRESHOLD,
                                "description": "least cosine similarity for match_face()"},
@@ -93,6 +102,10 @@ class UsersPlugin:
     def rosa_configure(self, config: dict[str, Any], context: Any) -> None:
         self.context = context
         self.threshold = float(config.get("identify_threshold", DEFAULT_THRESHOLD))
+        self.seed = list(config.get("seed") or [])
+        self.private = config.get("path") == MEMORY
+        if self.private:   # a throwaway store for scenarios and tests, made in rosa_start
+            return
         self.path = context.path(config["path"]) if "path" in config else default_path()
         if self.path.is_dir():
             raise PluginError(f"config.path: {self.path} is a folder; give the users database file")
@@ -141,7 +154,35 @@ class UsersPlugin:
     @hookimpl
     def rosa_start(self, context: Any) -> None:
         self.context = context
+        if self.private:
+            self._tmp = tempfile.TemporaryDirectory(prefix="rosa-users-")
+            self.path = Path(self._tmp.name) / "users.sqlite"
         self.store = UserStore(self.path)
+        now = context.clock.now()
+        for person in self.seed:
+            if self.store.find_name(person["name"]) is None:
+                user = self.store.add_user(person["name"], person.get("hand", "right"), now)
+                if "tutorial" in person:
+                    self.store.set_progress(user.id, "tutorial", person["tutorial"], now)
+
+    @hookimpl
+    def rosa_topics(self) -> dict[str, type]:
+        return {"registration": Registration}
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["registration"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: Any) -> None:
+        """A registration (from WS2's form, or a scenario standing in for it)."""
+        now = self.context.clock.now()
+        store = self._store()
+        with store.transaction():
+            user = store.add_user(message.name, message.preferred_hand, now)
+            for view, vector in zip(("front", "left", "right"), message.embeddings):
+                store.add_embedding(user.id, vector, view)
+        self.context.log(f"registered {user.name} as user {user.id}")
 
     @hookimpl
     def rosa_stop(self) -> None:
@@ -154,6 +195,8 @@ class UsersPlugin:
         finally:
             self.store.close()
             self.store = None
+            if self.private:
+                self._tmp.cleanup()
 
     def _store(self) -> UserStore:
         if self.store is None:

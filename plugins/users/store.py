@@ -241,6 +241,10 @@ class UserStore:
             raise self._unknown_id(user_id)
         return user
 
+    def find_name(self, name: str) -> User | None:
+        """The user of that name, or None."""
+        return self._by_name(check_name(self.path, name))
+
     def _by_name(self, name: str) -> User | None:
         rows = self._rows("read a user", f"{_USER} WHERE name = ?", (name.strip(),))
         return User(*rows[0]) if rows else None

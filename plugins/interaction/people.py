@@ -1,0 +1,82 @@
+"""The people in front of a workstation: tracked bodies, their attention, their faces.
+
+The face module names a face; the Kinect tracks bodies.  Paper 5.8: "Identities assigned by
+the Face Module are applied to the Kinect skeleton with the largest intersection over union
+using the bounding box provided", so that the one who speaks and the one who points are the
+same person when several people stand there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from rosa.engine.messages import Attention, Body, Face, Selection
+
+Box = tuple[float, float, float, float]
+
+
+def iou(a: Box | None, b: Box | None) -> float:
+    """Intersection over union of two ``(x1, y1, x2, y2)`` boxes (0 when either is missing)."""
+    if a is None or b is None:
+        return 0.0
+    w = min(a[2], b[2]) - max(a[0], b[0])
+    h = min(a[3], b[3]) - max(a[1], b[1])
+    if w <= 0 or h <= 0:
+        return 0.0
+    inter = w * h
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
+    return inter / union if union > 0 else 0.0
+
+
+@dataclass
+class People:
+    forget_after: float = 2.0     # seconds a body or attention reading stays current
+    min_iou: float = 0.05
+    bodies: dict[int, tuple[float, Body]] = field(default_factory=dict)
+    attention: dict[int, tuple[float, Attention]] = field(default_factory=dict)
+    selections: list[tuple[float, Selection]] = field(default_factory=list)
+
+    def see_body(self, body: Body, now: float) -> None:
+        self.bodies[body.body_id] = (now, body)
+
+    def see_attention(self, att: Attention, now: float) -> None:
+        self.attention[att.person_id] = (now, att)
+
+    def see_selection(self, sel: Selection, now: float, keep: float = 30.0) -> None:
+        self.selections.append((now, sel))
+        self.selections = [(t, s) for t, s in self.selections if now - t <= keep]
+
+    def body_of(self, face: Face | None, now: float) -> int:
+        """The tracked body whose box overlaps the face box most, or -1."""
+        if face is None:
+            return -1
+        best, best_iou = -1, self.min_iou
+        for body_id, (t, body) in sorted(self.bodies.items()):
+            if now - t > self.forget_after:
+                continue
+            overlap = iou(face.box, body.box)
+            if overlap > best_iou:
+                best, best_iou = body_id, overlap
+        if best < 0 and len(self._current_attention(now)) == 1:
+            return self._current_attention(now)[0]   # one person, no skeleton box: them
+        return best
+
+    def attentive(self, person: int, now: float) -> bool:
+        reading = self.attention.get(person)
+        return reading is not None and now - reading[0] <= self.forget_after and reading[1].attentive
+
+    def _current_attention(self, now: float) -> list[int]:
+        return sorted(p for p, (t, a) in self.attention.items() if now - t <= self.forget_after)
+
+    def attentive_people(self, now: float) -> list[int]:
+        return [p for p in self._current_attention(now) if self.attention[p][1].attentive]
+
+    def selection_between(self, t0: float, t1: float, body: int = -1) -> Selection | None:
+        """The latest selection made in ``[t0, t1]`` by ``body`` (or anyone if -1)."""
+        hits = [s for t, s in self.selections
+                if t0 - 1e-9 <= t <= t1 + 1e-9 and (body < 0 or s.body_id in (-1, body))]
+        return hits[-1] if hits else None
+
+    def selections_after(self, t0: float, body: int = -1) -> list[Selection]:
+        return [s for t, s in self.selections
+                if t >= t0 - 1e-9 and (body < 0 or s.body_id in (-1, body))]

@@ -1,0 +1,124 @@
+"""The interaction primitives as an engine plugin.
+
+It watches ``body``, ``attention`` and ``selection`` to know who is there, and offers
+functions for guards and arguments:
+
+- people: ``body_of(face)`` (the body whose box overlaps the face most), ``attentive(id)``,
+  ``attentive_count()``, ``from_session(message)`` (an intent's speaker or a selection's
+  body is the signed-in person);
+- pointing: ``selection_near(t, before, after)`` (the latest selection of the session's
+  person in that window around time t, as ``[x, y]``), ``selections_after(t)``;
+- commands (see ``fusion``): ``command_from(intent)``, ``is_cube_op``, ``needs_spot``,
+  ``unspecified``, ``fill``, ``put``, ``answer``, ``low_confidence``, ``cube_action``,
+  ``describe``, ``which``, ``slot_of``.
+
+Selections are only recorded from the signed-in person (blackboard ``session_body``) and not
+while ``gesture_paused`` is true (the robot is moving, paper 5.8.1).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rosa.engine import hookimpl
+
+from . import fusion
+from .people import People
+
+
+class InteractionPlugin:
+    def __init__(self) -> None:
+        self.people = People()
+        self.context: Any = None
+
+    @hookimpl
+    def rosa_config_schema(self) -> dict:
+        return {"type": "object", "additionalProperties": False,
+                "properties": {"forget_after": {"type": "number", "exclusiveMinimum": 0,
+                                                "description": "seconds a body stays tracked"},
+                               "min_iou": {"type": "number", "minimum": 0, "maximum": 1}}}
+
+    @hookimpl
+    def rosa_configure(self, config: dict, context: Any) -> None:
+        self.context = context
+        self.people = People(forget_after=config.get("forget_after", 2.0),
+                             min_iou=config.get("min_iou", 0.05))
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["body", "attention", "selection"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: Any) -> None:
+        now = self.context.clock.now()
+        if topic == "body":
+            self.people.see_body(message, now)
+        elif topic == "attention":
+            self.people.see_attention(message, now)
+        elif topic == "selection":
+            bb = self.context.blackboard
+            session = bb.get("session_body", -1)
+            if bb.get("gesture_paused"):
+                self.context.log(f"selection at {tuple(message.cell)} ignored: the robot is moving")
+            elif session is not None and session >= 0 and message.body_id not in (-1, session):
+                self.context.log(f"selection by body {message.body_id} ignored: "
+                                 f"not the signed-in person (body {session})")
+            else:
+                self.people.see_selection(message, now)
+
+    def _now(self) -> float:
+        return self.context.clock.now()
+
+    def _session(self) -> int:
+        session = self.context.blackboard.get("session_body", -1)
+        return session if isinstance(session, int) else -1
+
+    def _near(self, t: Any, before: float, after: float) -> list | None:
+        if t is None:
+            return None
+        sel = self.people.selection_between(t - before, t + after, self._session())
+        return list(sel.cell) if sel else None
+
+    def _after(self, t: Any) -> list:
+        if t is None:
+            return []
+        return [list(s.cell) for s in self.people.selections_after(t, self._session())]
+
+    def _command(self, intent: Any) -> dict | None:
+        utterance = self.context.blackboard.get("utterance")
+        end = utterance.end if utterance is not None and utterance.final and utterance.end else None
+        return fusion.command_from(intent, end if end is not None else self._now())
+
+    def _from_session(self, message: Any) -> bool:
+        """Said (or pointed) by the signed-in person, or by someone unknown while only the
+        signed-in person is attentive."""
+        who = getattr(message, "speaker", getattr(message, "body_id", -1))
+        session = self._session()
+        if who is None or who < 0:
+            others = [p for p in self.people.attentive_people(self._now()) if p != session]
+            return session >= 0 and not others
+        return who == session
+
+    @hookimpl
+    def rosa_conditions(self) -> dict[str, Any]:
+        # lambdas read self.people when called: rosa_configure replaces it after this hook
+        return {
+            "body_of": lambda face: self.people.body_of(face, self._now()),
+            "attentive": lambda person: self.people.attentive(person, self._now()),
+            "attentive_count": lambda: len(self.people.attentive_people(self._now())),
+            "selection_near": self._near,
+            "selections_after": self._after,
+            "from_session": self._from_session,
+            "command_from": self._command,
+            "is_cube_op": fusion.is_cube_op,
+            "needs_spot": fusion.needs_spot,
+            "unspecified": fusion.unspecified,
+            "fill": fusion.fill,
+            "put": fusion.put,
+            "answer": fusion.answer,
+            "low_confidence": fusion.low_confidence,
+            "cube_action": fusion.cube_action,
+            "describe": fusion.describe,
+            "which": fusion.which,
+            "slot_of": fusion.slot_of,
+        }
