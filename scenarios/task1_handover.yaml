@@ -3,6 +3,8 @@ description: >
   Paper section 6, task 1, as a CubeAction straight to the cube logic (no speech, no
   gesture): the black T goes from the table to the user's hand (pick-give). With the MuJoCo
   backend the arm really lifts it and sets it down in the hand-over zone.
+plugins:
+  users: {path: ":memory:"}
 duration: 60s
 end_when: "robot_idle()"
 settle: 2s

@@ -1,6 +1,8 @@
 scenario: study task 2 — spell ROSA in alternating colours
 description: >
   Paper section 6, task 2: black R, white O, black S, white A side by side in a row.
+plugins:
+  users: {path: ":memory:"}
 duration: 120s
 end_when: "robot_idle()"
 settle: 2s

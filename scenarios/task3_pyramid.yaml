@@ -2,6 +2,8 @@ scenario: study task 3 — build a 3-2-1 pyramid, black-white-black
 description: >
   Paper section 6, task 3: three black cubes touching in a row, two white ones each across
   two of them, and a black one on top across the two white ones.
+plugins:
+  users: {path: ":memory:"}
 duration: 180s
 end_when: "robot_idle()"
 settle: 2s

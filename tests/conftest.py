@@ -1,4 +1,5 @@
 import os
+import tempfile
 import sys
 from pathlib import Path
 
@@ -7,3 +8,5 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 # MuJoCo picks its OpenGL platform when first imported: headless EGL, as the backend does,
 # even when a test module imports mujoco itself first.
 os.environ.setdefault("MUJOCO_GL", "egl")
+# The users plugin's default database lives under $XDG_DATA_HOME: keep the tests' own.
+os.environ["XDG_DATA_HOME"] = tempfile.mkdtemp(prefix="rosa-tests-")

@@ -20,7 +20,8 @@ FIGURES = (
     "Engine.tick, signed in",            # 1b
     "trace off",
     "trace on",
-    "bare py_trees",                     # 2
+    "fusion tree",                       # 2: the tree ws1 ticks while understood
+    "bare py_trees",
     "share of one core",                 # 3
     "statechart events/s",               # 4
     "ignored",
@@ -59,8 +60,8 @@ def test_markdown_block_marks_a_missed_target():
         "command": "c", "revision": "r", "loop": 0.5, "cpu": 3.0, "cpu_basis": "idle, trace off",
         "ticks": {f"{s}|{t}": (10.0, 20.0) for s in ("idle", "waiting")
                   for t in ("trace off", "trace on")},
-        "tree": {"engine": 30.0, "bare": 15.0, "bare_own": 16.0, "engine_root": 29.0,
-                 "tracing": 1.0, "ratio": 2.0},
+        "tree": {"engine": 30.0, "bare": 15.0, "engine_root": 29.0, "tracing": 1.0,
+                 "ratio": 2.0, "best_engine": 28.0, "best_bare": 14.0, "nodes": 41},
         "wall": {"idle": (0.5, 100.0), "waiting": (0.7, 150.0)},
         "chart": {"fired": 1000.0, "ignored": 5000.0},
         "bus": 100_000.0,

@@ -70,7 +70,7 @@ def test_graph_mermaid_and_dot(capsys):
     assert main(["graph", "ws1.yaml"]) == 0
     out = capsys.readouterr().out
     assert "stateDiagram-v2" in out and "flowchart TD" in out
-    assert "identifying --> signed_in : face [event.identity >= 0]" in out
+    assert "identifying --> signed_in : face [event.identity >= 0 and user_known(event.identity)" in out
     assert main(["graph", "ws1.yaml", "--format", "dot"]) == 0
     assert 'digraph "session"' in capsys.readouterr().out
 

@@ -56,8 +56,8 @@ def error_of(path):
 def test_shipped_ws1_loads_with_its_chart_and_trees():
     loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
     assert [c.name for c in loaded.charts] == ["session"]
-    assert set(loaded.trees) == {"commands", "attention_watch"}
-    assert "signed_in.listening" in loaded.charts[0].all_states
+    assert set(loaded.trees) == {"fusion", "presence"}
+    assert "signed_in.active.listening" in loaded.charts[0].all_states
     assert loaded.rate == 30
 
 
@@ -66,7 +66,7 @@ def test_shipped_demo_scenario_loads():
     scenario = load_scenario(REPO / "scenarios/demo.yaml", loaded.registry, loaded.known_events())
     assert scenario.steps[0].topic == "attention"
     assert scenario.duration == 20.0
-    assert len(scenario.expectations) == 7
+    assert len(scenario.expectations) == 8
 
 
 def test_minimal_workstation_runs_its_chart_and_tree(ws):

@@ -5,13 +5,13 @@ from __future__ import annotations
 from helpers import REPO, write
 from rosa.engine.clock import SimClock
 from rosa.engine.loop import Engine
-from rosa.engine.scenario import load_scenario, run_scenario
+from rosa.engine.scenario import load_scenario, run_scenario, scenario_overrides
 from rosa.engine.trace import Recorder
 from rosa.engine.workstation import load_workstation
 
 
 def run(ws, scenario_path):
-    loaded = load_workstation(ws, SimClock())
+    loaded = load_workstation(ws, SimClock(), overrides=scenario_overrides(scenario_path))
     recorder = Recorder()
     loaded.runtime.trace.listen(recorder)
     scenario = load_scenario(scenario_path, loaded.registry, loaded.known_events())
@@ -25,10 +25,10 @@ def test_demo_scenario_drives_chart_and_tree_end_to_end():
     # the commands tree filled "spot" from the pointing gesture
     cube_actions = [e.data["message"] for e in rec.of("message", "cube_action")]
     assert len(cube_actions) == 1
-    assert cube_actions[0].destination.position == (10.0, 6.0, 1.0)
+    assert cube_actions[0].destination.position == (10.0, 6.0, 0.0)   # level 0: where it rests
     assert cube_actions[0].source.letter == "A"
     said = [e.data["message"].text for e in rec.of("message", "say")]
-    assert said == ["Hello Alice", "OK", "Goodbye Alice"]
+    assert said == ["Hello Alice!", "Goodbye Alice."]
 
 
 def test_two_runs_of_one_scenario_give_identical_traces():

@@ -30,9 +30,12 @@ def test_pyramid_stands_and_every_cube_is_within_5_mm():
     from rosa.engine.scenario import load_scenario, run_scenario
     from rosa.engine.workstation import load_workstation
 
-    loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
+    from rosa.engine.scenario import scenario_overrides
+
+    path = REPO / "scenarios/task3_pyramid.yaml"
+    loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock(), overrides=scenario_overrides(path))
     engine = Engine(loaded)
-    scenario = load_scenario(REPO / "scenarios/task3_pyramid.yaml", loaded.registry,
+    scenario = load_scenario(path, loaded.registry,
                              loaded.known_events())
     outcomes = run_scenario(engine, scenario)
     assert all(o.ok for o in outcomes), [o.message for o in outcomes]

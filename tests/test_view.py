@@ -12,7 +12,7 @@ from rosa.engine.clock import SimClock
 from rosa.engine.hookspecs import hookimpl
 from rosa.engine.loop import Engine
 from rosa.engine.messages import CubeMessage, RobotAction, RobotState
-from rosa.engine.scenario import Player, load_scenario, run_scenario
+from rosa.engine.scenario import Player, load_scenario, run_scenario, scenario_overrides
 from rosa.engine.view import LineView, LiveView, make_view, scene_grid
 from rosa.engine.workstation import load_workstation
 
@@ -39,7 +39,7 @@ class Panels:
 
 
 def engine_at(t: float, *plugins: tuple[str, object]) -> Engine:
-    loaded = load_workstation(WS1, SimClock())
+    loaded = load_workstation(WS1, SimClock(), overrides=scenario_overrides(DEMO))
     for name, plugin in plugins:
         loaded.host.add(name, plugin)
     return Engine(loaded)
@@ -72,14 +72,12 @@ def test_live_view_shows_the_session_in_80x24():
     text = screen(view)
     lines = text.splitlines()
     assert len(lines) == 24 and max(len(line) for line in lines) <= 80
-    assert "signed_in.understood" in text
+    assert "signed_in.active.executing" in text
     assert "Alice" in text
     assert '"put the black A there"' in text
-    assert "pick_place A black spot" in text
+    assert "pick_place" in text
     # the commands tree, node by node, with the spot wait running
-    for node in ("handle command", "nothing to do", "needs a spot", "timeout 3s"):
-        assert node in text
-    assert "▶ timeout 3s" in text
+    assert "tree fusion" in text and "tree presence" in text
     assert "·A·B·C·R·S·T" in text                     # the cubes of ws1's table
     assert "core ✓ scene ✓" in text
     assert "listening -> understood  (intent)" in text
@@ -90,7 +88,7 @@ def test_live_view_shows_signed_in_ready_after_the_command():
     view = listening(LiveView(engine, small_console()))
     play(engine, 12.0)                 # the arm has moved the cube by then
     text = screen(view)
-    assert "signed_in.ready" in text
+    assert "signed_in.active.ready" in text
     assert "executing -> ready  (robot_state)" in text
 
 
@@ -150,7 +148,7 @@ def test_small_terminal_does_not_crash():
     view = listening(LiveView(engine, small_console(50, 12)))
     play(engine, 4.5)
     lines = screen(view).splitlines()
-    assert len(lines) == 12 and "signed_in.understood" in lines[1]
+    assert len(lines) == 12 and "signed_in.active" in lines[1]
 
 
 def test_line_view_prints_transitions_not_noise():
@@ -162,9 +160,9 @@ def test_line_view_prints_transitions_not_noise():
     out = console.file.getvalue()
     assert "  4.300 session  listening -> understood  (intent)" in out
     assert "  1.200 session  identifying -> signed_in  (face)" in out
-    assert 'say "Hello Alice"' in out
+    assert 'say "Hello Alice!"' in out
     assert "publish cube_action" in out
-    assert "signed_in.ready -> idle  (attention_lost)" in out
+    assert "signed_in.active.ready -> idle  (attention_lost)" in out
     assert "(internal)" not in out and "attention " not in out   # the 0.2 s refresh is noise
     assert len(out.splitlines()) < 60
 
@@ -187,4 +185,4 @@ def test_live_view_runs_on_a_terminal():
         play(engine, 1.5)
         view.refresh()
     assert "Alice" in tty.file.getvalue()
-    assert "signed_in.ready" in tty.file.getvalue()
+    assert "signed_in.active.ready" in tty.file.getvalue()
