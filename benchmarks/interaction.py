@@ -22,7 +22,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import report  # noqa: E402
 from report import command, machine, progress, revision, verdict  # noqa: E402
-
 from rosa.engine.clock import SimClock  # noqa: E402
 from rosa.engine.loop import Engine  # noqa: E402
 from rosa.engine.scenario import load_scenario, run_scenario, scenario_overrides  # noqa: E402

@@ -1,6 +1,6 @@
 import os
-import tempfile
 import sys
+import tempfile
 from pathlib import Path
 
 # sample_plugins and helpers are imported by dotted path from workstation files in tests

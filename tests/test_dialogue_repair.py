@@ -20,7 +20,8 @@ plugins:
   users: {{path: ":memory:", seed: [{{name: Alice, tutorial: {tutorial}}}]}}
 duration: {duration}
 steps:
-  - {{at: 0.5s, every: 0.2s, until: {duration}, topic: attention, message: {{person_id: 1, score: 0.9, attentive: true}}}}
+  - {{at: 0.5s, every: 0.2s, until: {duration}, topic: attention,
+     message: {{person_id: 1, score: 0.9, attentive: true}}}}
   - {{at: 1.0s, every: 1s, until: {duration}, topic: face, message:
        {{box: [300, 120, 380, 210], landmarks: [[320, 150], [360, 150], [340, 170], [325, 190], [355, 190]],
         identity: 1, name: Alice}}}}

@@ -27,10 +27,8 @@ def test_study_task_in_physics(scenario, capsys):
 def test_pyramid_stands_and_every_cube_is_within_5_mm():
     from rosa.engine.clock import SimClock
     from rosa.engine.loop import Engine
-    from rosa.engine.scenario import load_scenario, run_scenario
+    from rosa.engine.scenario import load_scenario, run_scenario, scenario_overrides
     from rosa.engine.workstation import load_workstation
-
-    from rosa.engine.scenario import scenario_overrides
 
     path = REPO / "scenarios/task3_pyramid.yaml"
     loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock(), overrides=scenario_overrides(path))

@@ -16,3 +16,11 @@ class Registration(Message):
     name: str
     preferred_hand: Literal["left", "right"] = "right"
     embeddings: tuple[tuple[float, ...], ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class FormInput(Message):
+    """One field typed or touched on a workstation's screen (WS2's form, 5.8.2)."""
+
+    field: str
+    value: str

@@ -39,7 +39,7 @@ from rosa.engine.runtime import ActionContext, Registry
 from rosa.engine.schema import suggest
 
 from .cli import main as users_command
-from .messages import Registration
+from .messages import FormInput, Registration
 from .records import KINDS
 from .store import UserStore, UserStoreError, default_path
 
@@ -139,6 +139,12 @@ class UsersPlugin:
                 "properties": {"kind": {"enum": list(KINDS)}, "step": {"type": ["string", "integer"]},
                                **optional_id}},
                 description="record the tutorial or survey step the user reached"),
+            "register_user": ActionSpec(self._register, {
+                "type": "object", "additionalProperties": False, "required": ["name"],
+                "properties": {"name": {"type": "string"}, "hand": {"type": "string"},
+                               "embeddings": {"type": "array"},
+                               "into": {"type": "string", "description": "blackboard key for the new id"}}},
+                description="add a person (and their face recordings) to the store"),
             "save_state": ActionSpec(self._save_state, {
                 "type": "object", "additionalProperties": False, "required": ["keys"],
                 "properties": {"keys": {"type": "array", "items": {"type": "string"}}, **optional_id}},
@@ -167,7 +173,7 @@ class UsersPlugin:
 
     @hookimpl
     def rosa_topics(self) -> dict[str, type]:
-        return {"registration": Registration}
+        return {"registration": Registration, "form": FormInput}
 
     @hookimpl
     def rosa_subscriptions(self) -> list[str]:
@@ -274,6 +280,17 @@ class UsersPlugin:
         self._store().set_progress(user_id, kind, step, ctx.now)
         if user_id == self.current:
             self._profile(ctx, user_id)
+
+    def _register(self, ctx: ActionContext, name: str, hand: str = "right",
+                  embeddings: list | None = None, into: str = "user") -> None:
+        store = self._store()
+        with store.transaction():
+            user = store.add_user(name, hand if hand in ("left", "right") else "right", ctx.now)
+            for view, vector in zip(("front", "right", "left"), embeddings or []):
+                if vector is not None:
+                    store.add_embedding(user.id, vector, view)
+        ctx.blackboard.set(into, user.id)
+        ctx.log(f"registered {user.name} as user {user.id}")
 
     def _save_state(self, ctx: ActionContext, keys: list[str], user_id: Any = None) -> None:
         user_id = self._target(user_id, "save_state")

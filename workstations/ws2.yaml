@@ -1,0 +1,25 @@
+workstation: ws2
+description: WS2 of the RoSA paper (4.1, 5.8.2) — registration at a touch screen with a camera
+rate: 30
+plugins:
+  - use: users
+  - use: interaction
+blackboard:
+  user: null
+  session_body: -1
+  unknown_faces: 0
+  reg_name: ""
+  reg_hand: right
+  emb_front: null
+  emb_right: null
+  emb_left: null
+  last_attentive: null
+  last_face: null
+  away_limit: 3.0
+  face_lost_limit: 1000000.0
+charts:
+  - ../behaviours/registration.yaml
+trees:
+  - ../behaviours/presence.yaml
+run_trees:
+  - presence
