@@ -41,7 +41,7 @@ class TreeRunner:
         self.spec = spec
         self.engine = engine
         self.root: py_trees.behaviour.Behaviour = spec.build(engine.runtime, engine.loaded.registry)
-        self.nodes = list(self.root.iterate())
+        self.nodes = list(self.root.iterate())   # py_trees yields the root last
         self.statuses = [Status.INVALID] * len(self.nodes)
         self.users = 0  # how many reasons it has to run (run_trees, active chart states)
         self.source = f"tree:{spec.name}"
@@ -65,7 +65,11 @@ class TreeRunner:
 
     def _trace(self, results: bool = True) -> None:
         trace = self.engine.runtime.trace
-        for i, node in enumerate(self.nodes):
+        # Only the root's result raises an event; every node is compared only when someone
+        # listens to the trace (the scan is most of the engine's cost over bare py_trees).
+        nodes = self.nodes if trace.active else self.nodes[-1:]
+        offset = len(self.nodes) - len(nodes)
+        for i, node in enumerate(nodes, offset):
             status = node.status
             if status is not self.statuses[i]:
                 previous = self.statuses[i]
