@@ -292,7 +292,7 @@ states:
           executing:
             description: "the cube logic checks the command, then the robot moves; pointing is paused"
             enter:
-              - set: {gesture_paused: true}
+              - set: {gesture_paused: true, robot_started: false}
               - screen: {text: "=describe(pending)", icons: [robot], user: "=user_name"}
             exit:
               - set: {gesture_paused: false}
@@ -310,9 +310,18 @@ states:
                   actions:
                     - say: "=event.reason"
                     - set: {pending: null, retries: 0}
-              robot_state:
+              cube_plan:
                 - target: ready
-                  guard: "event.state == 'ready' and len(event.queue) == 0 and event.current == null"
+                  guard: "event.steps == 0"
+                  actions:
+                    - say: "Everything is already where it belongs."
+                    - set: {pending: null, retries: 0}
+              robot_state:
+                - guard: "event.state == 'busy'"
+                  actions:
+                    - set: {robot_started: true}
+                - target: ready
+                  guard: "robot_started and event.state == 'ready' and len(event.queue) == 0 and event.current == null"
                   actions:
                     - set: {pending: null, retries: 0}
                 - target: ready

@@ -16,8 +16,8 @@ root:
           children:
             - condition: "pending.op == 'put_back'"
             - do:
-                - put_everything_back
                 - raise: command_sent
+                - put_everything_back
 
       - sequence:
           name: compose the cube action

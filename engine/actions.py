@@ -33,10 +33,6 @@ class ActionSpec:
     description: str = ""
 
 
-class ActionFailed(RosaError):
-    """An action reported failure; trees turn this into FAILURE."""
-
-
 def is_expression(value: Any) -> bool:
     return isinstance(value, str) and value.startswith("=")
 

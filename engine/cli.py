@@ -164,6 +164,8 @@ def check(argv: list[str], out: Console) -> int:
     args = p.parse_args(argv)
     ws = find_file(args.workstation, "workstations")
     loaded = load_workstation(ws, SimClock())
+    for source in loaded.sources:       # the scenarios the workstation plays live
+        load_scenario(source, loaded.registry, loaded.known_events())
     for s in args.scenario:
         path = find_file(s, "scenarios")
         with_overrides = load_workstation(ws, SimClock(), overrides=scenario_overrides(path))

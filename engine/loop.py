@@ -145,7 +145,7 @@ class Engine:
             return
         for chart in self.charts:
             chart.stop()
-        self.host.call_each("rosa_stop")
+        self.host.call_each("rosa_stop", include_failed=True)   # a real arm must be stopped
         self.started = False
 
     # -- the tick ---------------------------------------------------------------------

@@ -134,18 +134,19 @@ class PluginHost:
         self.status[name] = f"failed in {where}: {message}"
         self.trace.emit("plugin", name, status="failed", where=where, message=message)
 
-    def _impls(self, hook: str, only: str | None = None) -> Iterator[Any]:
-        for impl in reversed(getattr(self.pm.hook, hook).get_hookimpls()):
-            if impl.plugin_name in self.failed:
+    def _impls(self, hook: str, only: str | None = None, include_failed: bool = False) -> Iterator[Any]:
+        for impl in getattr(self.pm.hook, hook).get_hookimpls():   # registration order
+            if impl.plugin_name in self.failed and not include_failed:
                 continue
             if only is not None and impl.plugin_name != only:
                 continue
             yield impl
 
-    def call_each(self, hook: str, **kwargs: Any) -> list[tuple[str, Any]]:
-        """Call every live plugin's implementation of ``hook`` in registration order."""
+    def call_each(self, hook: str, include_failed: bool = False, **kwargs: Any) -> list[tuple[str, Any]]:
+        """Call every live plugin's implementation of ``hook`` in registration order
+        (``include_failed``: the failed ones too, as ``rosa_stop`` must)."""
         results = []
-        for impl in self._impls(hook):
+        for impl in self._impls(hook, include_failed=include_failed):
             try:
                 result = impl.function(*[kwargs[a] for a in impl.argnames])
             except Exception as exc:

@@ -294,6 +294,9 @@ class Checker:
             return
         yield bool(value), f"expression '{expr.text}' is {'true' if value else 'false'}"
 
+    def _failed(self, text: str):
+        yield False, text
+
     def _never(self, text: str):
         yield False, (f"'{text}' never held within the scenario's duration "
                       f"({self.scenario.duration:g} s)")
@@ -348,15 +351,23 @@ def _run_until(engine: Engine, scenario: Scenario, player: Player) -> None:
     def check_end() -> None:     # after each tick, so the last step has been handled
         now = engine.clock.now()
         quiet = engine.runtime.bus.transport.pending() == 0   # nothing still on its way
-        if state["end"] == scenario.duration and player.done and quiet and \
-                scenario.end_when.eval(scope_of(engine)):
+        if state["end"] != scenario.duration or not player.done or not quiet:
+            return
+        try:
+            ended = scenario.end_when.eval(scope_of(engine))
+        except RosaError as exc:      # reported as a failed expectation, the run ends here
+            state["end"] = now
+            scenario.expectations.append(Expectation(None, {"failed": f"end_when: {exc}"},
+                                                     Where(scenario.file, 0, "end_when")))
+            return
+        if ended:
             state["end"] = min(scenario.duration, now + scenario.settle)
             engine.runtime.trace.emit("log", scenario.name, text=(
                 f"'{scenario.end_when.text}' holds: ending in {scenario.settle:g} s"))
 
     engine.extra_tick.append(check_end)
     engine.run(until=lambda: state["end"], before_tick=player, stop=False)
-    if state["end"] == scenario.duration:
+    if state["end"] == scenario.duration and not any("failed" in e.checks for e in scenario.expectations):
         scenario.expectations.append(Expectation(None, {"never": scenario.end_when.text},
                                                  Where(scenario.file, 0, "end_when")))
 
@@ -366,10 +377,11 @@ def run_scenario(engine: Engine, scenario: Scenario) -> list[Outcome]:
     player = Player(scenario, engine)
     checker = Checker(scenario, engine)
     engine.extra_tick.append(lambda: checker(engine.clock.now()))
-    if scenario.end_when is None:
-        engine.run(until=scenario.duration, before_tick=player, stop=False)
-    else:
-        _run_until(engine, scenario, player)
-    outcomes = checker.finish()
-    engine.stop()
-    return outcomes
+    try:
+        if scenario.end_when is None:
+            engine.run(until=scenario.duration, before_tick=player, stop=False)
+        else:
+            _run_until(engine, scenario, player)
+        return checker.finish()
+    finally:
+        engine.stop()        # exit actions and rosa_stop run whatever happened

@@ -44,6 +44,9 @@ from .schemas import STATECHART
 from .yamlfile import YDict, line_of, read_yaml
 
 SEP = "."
+MODEL_ATTRIBUTE = "_rosa_state"   # where transitions keeps the state on the chart's model
+# transitions puts a method named after each event on the model: these names are taken
+RESERVED_EVENTS = frozenset({"trigger", MODEL_ATTRIBUTE})
 
 
 @dataclass
@@ -84,10 +87,6 @@ class ChartSpec:
     @property
     def events(self) -> set[str]:
         return {t.event for s in self.all_states.values() for t in s.transitions}
-
-    @property
-    def trees(self) -> set[str]:
-        return {s.tree for s in self.all_states.values() if s.tree}
 
     def event_sites(self) -> list[tuple[str, Where]]:
         return [(t.event, t.where) for s in self.all_states.values() for t in s.transitions]
@@ -175,6 +174,9 @@ class _Builder:
         return out
 
     def _transitions(self, state: StateSpec, event: str, raw: Any, where: Where) -> list[TransitionSpec]:
+        if event in RESERVED_EVENTS or event.startswith(("to_", "may_", "is_")):
+            raise ConfigError(where, f"'{event}' cannot name an event: the statechart library "
+                                     "uses it (and names starting with to_, may_ or is_)")
         items = raw if isinstance(raw, list) else [raw]
         out = []
         for i, item in enumerate(items):
@@ -195,7 +197,7 @@ class _Builder:
         return out
 
     def _resolve_target(self, state: StateSpec, target: str, where: Where) -> str:
-        if target in self.all:
+        if SEP in target and target in self.all:     # a full dotted path
             return target
         # a sibling, then a sibling of each ancestor
         parts = state.full.split(SEP)
@@ -240,6 +242,7 @@ class Chart:
             states=[self._state_dict(s) for s in spec.states.values()],
             initial=spec.initial.split(SEP)[0],
             auto_transitions=False,
+            model_attribute=MODEL_ATTRIBUTE,
             send_event=True,
             queued=True,
             ignore_invalid_triggers=True,
@@ -321,7 +324,7 @@ class Chart:
     # public
     @property
     def state(self) -> str:
-        return getattr(self.model, "state", "") or ""
+        return getattr(self.model, MODEL_ATTRIBUTE, "") or ""
 
     def start(self) -> None:
         """Enter the initial state (running its enter actions)."""
@@ -346,9 +349,6 @@ class Chart:
         for depth in range(len(parts), 0, -1):
             self._exited(self.spec.all_states[SEP.join(parts[:depth])], None)
         self.started = False
-
-    def listens_to(self, event: str) -> bool:
-        return event in self._events
 
     def send(self, event: str, data: Any = None) -> bool:
         """Deliver an event; True if a transition fired."""

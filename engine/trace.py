@@ -17,9 +17,9 @@ from typing import Any, TextIO
 
 # Meta-event kinds, documented for listeners and test predicates.
 KINDS = (
-    "message",      # source=topic, data: message (dict)
+    "message",      # source=topic, data: message (the message object; JSON: its dict)
     "event",        # source=chart, data: event name, consumed (bool)
-    "transition",   # source=chart, data: event, from, to
+    "transition",   # source=chart, data: event, source_state, target, state
     "enter",        # source=chart, data: state
     "exit",         # source=chart, data: state
     "tree",         # source=tree, data: node, status (changes only)

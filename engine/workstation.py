@@ -19,7 +19,7 @@ from .clock import Clock
 from .errors import ConfigError, ConfigErrors, PluginError, RosaError, Where
 from .messages import MESSAGE_TYPES
 from .plugins import PluginContext, PluginHost, resolve_plugin
-from .runtime import Registry, Runtime
+from .runtime import SCOPE_NAMES, Registry, Runtime
 from .schema import Validator, suggest
 from .schemas import WORKSTATION
 from .statechart import ChartSpec, load_chart
@@ -38,6 +38,8 @@ class PluginEntry:
     config: dict
     where: Where
     raw: Any = None
+    override: dict | None = None        # config a scenario merges in, and where it is written
+    override_where: Where | None = None
 
 
 @dataclass
@@ -57,13 +59,6 @@ class Loaded:
     run_trees: list[str] = field(default_factory=list)
     sources: list[Path] = field(default_factory=list)
     trace_options: dict = field(default_factory=dict)
-
-    def behaviour_files(self) -> list[Path]:
-        return [Path(c.file) for c in self.charts] + [Path(t.file) for t in self.trees.values()]
-
-    @property
-    def raised_events(self) -> set[str]:
-        return raised_events(self)
 
     def known_events(self) -> set[str]:
         return known_events(self.registry, self.trees, raised_events(self))
@@ -103,6 +98,8 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
                 f"'{data['workstation']}' does not load (it loads: "
                 f"{', '.join(e.name for e in entries) or 'none'})"))
         entry.config = {**entry.config, **extra}
+        entry.override = extra
+        entry.override_where = getattr(overrides, "where", root).child(name, line_of(overrides, name, 0))
     _declarations(data, root, host, registry, bus, blackboard, entries, runtime)
 
     loaded = Loaded(
@@ -180,7 +177,18 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
             raise ConfigError(entry.where, str(exc)) from None
         cw = entry.where.child("config", line_of(entry.raw, "config", entry.where.line))
         if schemas and schemas[0]:
-            Validator(schemas[0]).validate(entry.config, cw)
+            validator = Validator(schemas[0])
+            if entry.override:     # a scenario's own mistakes are named in the scenario
+                props = schemas[0].get("properties", {})
+                for key, value in entry.override.items():
+                    line = line_of(entry.override, key, entry.override_where.line)
+                    at = entry.override_where.child(str(key), line)
+                    if key not in props and schemas[0].get("additionalProperties") is False:
+                        raise ConfigError(at, f"unknown key '{key}'{suggest(str(key), list(props))}; "
+                                              f"expected one of: {', '.join(props)}")
+                    if key in props:
+                        validator.validate(value, at, props[key])
+            validator.validate(entry.config, cw)
         elif entry.config:
             raise ConfigError(cw, f"plugin '{entry.name}' takes no config")
     _collect(host, "rosa_topics", "topic", registry.topics, registry.owners, pw)
@@ -194,6 +202,9 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
                               f"expected one of: {', '.join(known)}")
         registry.topics[topic] = cls
     for topic, cls in registry.topics.items():
+        if topic in SCOPE_NAMES:
+            raise ConfigError(tw, f"'{topic}' cannot name a topic: expressions use it "
+                                  f"({', '.join(sorted(SCOPE_NAMES))})")
         bus.declare(topic, cls)
         blackboard.declare(topic, None)
     plugin_keys: dict[str, Any] = {}
@@ -202,6 +213,10 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
         blackboard.declare(key, value)
     bw = root.child("blackboard", line_of(data, "blackboard", root.line))
     for key, value in (data.get("blackboard") or {}).items():
+        if key in SCOPE_NAMES:
+            raise ConfigError(_where(data["blackboard"], key, bw),
+                              f"'{key}' cannot name a blackboard key: expressions use it "
+                              f"({', '.join(sorted(SCOPE_NAMES))})")
         if key in registry.topics:
             raise ConfigError(_where(data["blackboard"], key, bw),
                               f"'{key}' is a topic; its latest message is kept under that name already")

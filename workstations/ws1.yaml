@@ -23,6 +23,7 @@ blackboard:
   ask_slot: source
   retries: 0
   gesture_paused: false
+  robot_started: false
   # settings (edit here, or per user: they are saved and restored at sign-in)
   wake_word_required: true      # false: an attentive, signed-in user may speak without it
   away_limit: 3.0               # seconds of inattention before sign-out

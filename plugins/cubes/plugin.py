@@ -28,6 +28,7 @@ class CubesPlugin:
         self.scene: CubeScene | None = None      # as the robot reports it
         self.planned: CubeScene | None = None    # after the queued actions
         self.next_id = 1
+        self.in_flight: set[int] = set()   # robot actions sent, not yet on the robot's way
 
     @hookimpl
     def rosa_config_schema(self) -> dict:
@@ -53,17 +54,23 @@ class CubesPlugin:
 
     @hookimpl
     def rosa_subscriptions(self) -> list[str]:
-        return ["cube_action", "cube", "robot_state"]
+        return ["cube_action", "cube", "robot_state", "robot_action"]
 
     @hookimpl
     def rosa_message(self, topic: str, message: Any) -> None:
         if topic == "cube_action":
             self.submit(message)
         elif topic == "cube":
+            if not (message.letter and message.color and isinstance(message.position, tuple)):
+                self.context.log(f"cube update ignored: it needs letter, colour and position, got {message}")
+                return
             self.scene.move(key_of(message), message.position)
             self._publish_scene()
+        elif topic == "robot_action":
+            self.in_flight.discard(message.action_id)   # now delivered to the robot too
         elif topic == "robot_state" and isinstance(message, RobotState):
-            if message.state != "busy" and not message.queue and message.current is None:
+            idle = message.state != "busy" and not message.queue and message.current is None
+            if idle and not self.in_flight:
                 self.planned = self.scene.copy()   # nothing pending: plan from what is real
 
     def submit(self, action: CubeAction) -> bool:
@@ -90,6 +97,7 @@ class CubesPlugin:
         for step in p.actions:
             self.context.publish("robot_action", RobotAction(
                 mode=step.mode, position=step.position, cube=step.cube, action_id=self.next_id))
+            self.in_flight.add(self.next_id)
             self.next_id += 1
         self.context.publish("cube_plan", CubePlan(text=p.text, steps=len(p.actions), action=action))
 

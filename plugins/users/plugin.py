@@ -184,10 +184,14 @@ class UsersPlugin:
         """A registration (from WS2's form, or a scenario standing in for it)."""
         now = self.context.clock.now()
         store = self._store()
-        with store.transaction():
-            user = store.add_user(message.name, message.preferred_hand, now)
-            for view, vector in zip(("front", "left", "right"), message.embeddings):
-                store.add_embedding(user.id, vector, view)
+        try:
+            with store.transaction():
+                user = store.add_user(message.name, message.preferred_hand, now)
+                for view, vector in zip(("front", "right", "left"), message.embeddings):
+                    store.add_embedding(user.id, vector, view)
+        except UserStoreError as exc:   # a user's mistake: say it, keep the plugin working
+            self.context.log(f"registration of {message.name!r} refused: {exc}")
+            return
         self.context.log(f"registered {user.name} as user {user.id}")
 
     @hookimpl
