@@ -18,9 +18,12 @@ from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER
 
 SLOTS = ("source", "destination")
 EMPTY = {"letter": None, "color": None, "position": None}
+# The speech module's 14 cube operations (plugins/speech/domain/cubes.yaml) and the other
+# names scenarios use; any intent carrying a source or destination is a cube operation too.
 CUBE_OPS = {"pick", "take", "place", "give", "pick_place", "take_place", "pick_give",
-            "pick_spot", "place_spot", "pick_place_spot", "pick_give_spot", "place_on",
-            "move_spot_to_spot", "put_back"}
+            "pick_spot", "place_spot", "pick_give_spot", "pick_place_to_spot",
+            "pick_place_from_spot", "pick_place_spots", "take_place_spot",
+            "pick_place_spot", "place_on", "move_spot_to_spot", "put_back"}
 
 
 def _cube(value: Any) -> dict:
@@ -35,7 +38,7 @@ def _cube(value: Any) -> dict:
 
 def command_from(intent: Any, end: float | None = None) -> dict | None:
     """The command an Intent asks for, or None if it is not a cube operation."""
-    if intent is None or intent.name not in CUBE_OPS:
+    if not is_cube_op(intent):
         return None
     e = dict(intent.entities or {})
     return {"op": intent.name, "source": _cube(e.get("source")),
@@ -46,7 +49,10 @@ def command_from(intent: Any, end: float | None = None) -> dict | None:
 
 
 def is_cube_op(intent: Any) -> bool:
-    return intent is not None and getattr(intent, "name", None) in CUBE_OPS
+    if intent is None:
+        return False
+    entities = getattr(intent, "entities", None) or {}
+    return intent.name in CUBE_OPS or "source" in entities or "destination" in entities
 
 
 def needs_spot(cmd: dict | None, slot: str) -> bool:
