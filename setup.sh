@@ -5,8 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian packages: EGL and Mesa for MuJoCo's offscreen rendering without a display.
-debs=(libegl1 libgl1-mesa-dri libegl-mesa0)
+# Debian packages: EGL and Mesa for MuJoCo's offscreen rendering without a display, and
+# espeak-ng for speech output (and for the speech benchmark's test audio).
+debs=(libegl1 libgl1-mesa-dri libegl-mesa0 espeak-ng)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -23,8 +24,8 @@ fi
 [ -x .venv/bin/python ] || python3 -m venv .venv
 pip=(.venv/bin/pip install -q --disable-pip-version-check)
 if [ "${1:-}" = "--test" ]; then
-  "${pip[@]}" -e '.[robot,test]'
+  "${pip[@]}" -e '.[robot,speech,test]'
 else
-  "${pip[@]}" '.[robot]'
+  "${pip[@]}" '.[robot,speech]'
 fi
 echo "setup: ready — .venv/bin/rosa-engine"

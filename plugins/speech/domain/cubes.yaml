@@ -26,14 +26,13 @@ slots:
       white: [white, light]
   pointed_cube:                          # a cube the user points at: position "spot"
     position: spot
-    phrases: [this one, that one, "this <cube>", "that <cube>", this, that,
-              the one i am pointing at, "the <cube> i am pointing at", the one over there,
-              "the <cube> over there", the one here, "the <cube> here"]
+    phrases: [this one, that one, "this <cube>", "that <cube>", this, that, "this {color} <cube>",
+              "that {color} <cube>", "this {color} one", "that {color} one",
+              the one i am pointing at, "the <cube> i am pointing at", the one here, "the <cube> here"]
   pointed_place:                         # a place the user points at: position "spot"
     position: spot
     phrases: [here, there, over here, over there, right here, right there, where i am pointing,
-              where i point, this spot, that spot, this position, that position, this place,
-              that place, this field, that square]
+              where i point, "(on | onto | to | at | in) (this | that) (spot | position | place | field | square)"]
   held_cube:                             # the cube in the robot's gripper: [0, 0, -1]
     position: gripper
     phrases: [it, "the <cube> you are holding", "the <cube> in your hand",
@@ -96,17 +95,12 @@ rules:
     - "the {color} one"
     - "letter {letter}"
     - "{letter}"
-  pointed:                               # a cube on the table the user points at
-    - "{pointed_cube}"
-    - "this {color} <cube>"
-    - "that {color} <cube>"
-    - "this {color} one"
-    - "that {color} one"
+  pointed: ["{pointed_cube}"]            # a cube on the table the user points at
   target:                                # where a cube goes, relative to another or pointed at
     - "(on top of | on | onto | upon | on to) <destination:desc>"
     - "(next to | beside | by | alongside | right next to) <relative:desc>"
-  to_spot: ["{pointed_place}", "(on | onto | to | at) {pointed_place}"]
-  held: ["{held_cube}", "the <cube>", "the one"]
+  to_spot: ["{pointed_place}"]
+  held: ["{held_cube}", "the <cube>"]
   user_from: [from me, from my hand, out of my hand]
   user_cube: ["the <cube> i am holding", the one i am holding, "the <cube> in my hand",
               "my <cube>", what i am holding, "the <cube> from my hand"]

@@ -121,7 +121,7 @@ class Grammar:
         tag = f"{role}.{suffix}" if role else ""
         if suffix == "letter":        # the recogniser writes a letter as one capital
             return [(value, tag)]
-        return [(w, tag) for w, _ in words]
+        return [(w, t or tag) for w, t in words]   # a slot inside keeps its own tag
 
     def jsgf(self, node: Node) -> str:
         kind = node[0]

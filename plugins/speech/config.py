@@ -1,0 +1,81 @@
+"""The speech plugin's config schema (JSON Schema, checked by the engine) and its defaults."""
+
+from __future__ import annotations
+
+from typing import Any
+
+_SECONDS = {"type": "number", "minimum": 0}
+
+DEFAULTS: dict[str, dict[str, Any]] = {
+    "wake": {"phrase": "hey rosa", "detector": "grammar", "threshold": 1e-30, "required": True,
+             "listen": 6.0},
+    "vad": {"engine": "auto", "aggressiveness": 2, "threshold": 0.5, "onset": 0.09,
+            "pre_roll": 0.3, "hangover": 0.1, "silence": 0.5, "quick_silence": 0.12,
+            "max_length": 10.0},
+    "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 1.5,
+            "decoder": {"lw": 10.0}},
+    "nlu": {"min_confidence": 0.45},
+    "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
+            "tail": 0.3, "output": "device"},
+}
+
+SCHEMA: dict[str, Any] = {
+    "type": "object", "additionalProperties": False,
+    "properties": {
+        "source": {"enum": ["microphone", "wav"], "default": "wav",
+                   "description": "microphone: listen live; wav: only audio injected on the "
+                                  "audio_file topic (scenarios, tests)"},
+        "device": {"type": ["string", "integer"], "description": "input device name or index"},
+        "wav_dir": {"type": "string", "minLength": 1,
+                    "description": "folder that relative audio_file paths start at; default: the "
+                                   "workstation file's folder"},
+        "domain": {"type": "string", "minLength": 1,
+                   "description": "speech domain file; default: the shipped cubes domain"},
+        "nlu_model": {"type": "string", "minLength": 1,
+                      "description": "trained NLU (.nlu.npz); default: beside the domain file"},
+        "letters": {"anyOf": [{"const": "auto"},
+                              {"type": "array", "items": {"type": "string", "pattern": "^[A-Z]$"},
+                               "minItems": 1}],
+                    "description": "letters the recogniser listens for; auto: those of the "
+                                   "cubes in the scene, else A-Z"},
+        "cache": {"type": "string", "description": "folder for the generated dictionary, "
+                                                   "grammar and language model"},
+        "wake": {"type": "object", "additionalProperties": False, "properties": {
+            "phrase": {"type": "string", "minLength": 1},
+            "detector": {"enum": ["grammar", "keyphrase"]},
+            "threshold": {"type": "number", "exclusiveMinimum": 0},
+            "required": {"type": "boolean",
+                         "description": "false: every utterance is a command, no wake word"},
+            "listen": _SECONDS}},
+        "vad": {"type": "object", "additionalProperties": False, "properties": {
+            "engine": {"enum": ["auto", "webrtc", "silero"],
+                       "description": "auto: silero if torch and silero-vad are installed, else webrtc"},
+            "aggressiveness": {"type": "integer", "minimum": 0, "maximum": 3},
+            "threshold": {"type": "number", "minimum": 0, "maximum": 1},
+            **{k: _SECONDS for k in ("onset", "pre_roll", "hangover", "silence", "quick_silence",
+                                     "max_length")}}},
+        "stt": {"type": "object", "additionalProperties": False, "properties": {
+            "model": {"enum": ["domain", "grammar", "general"]},
+            "partial_every": _SECONDS, "dither": _SECONDS,
+            "denoise": {"type": "number", "minimum": 0,
+                        "description": "noise suppression strength, 0 for none"},
+            "decoder": {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean"]},
+                        "description": "pocketsphinx options, e.g. {lw: 10, wip: 0.2}"}}},
+        "nlu": {"type": "object", "additionalProperties": False, "properties": {
+            "min_confidence": {"type": "number", "minimum": 0, "maximum": 1}}},
+        "tts": {"type": "object", "additionalProperties": False, "properties": {
+            "enabled": {"type": "boolean"},
+            "voice": {"type": "string", "minLength": 1},
+            "rate": {"type": "number", "minimum": 80, "maximum": 450},
+            "pitch": {"type": "number", "minimum": 0, "maximum": 99},
+            "word_gap": {"type": "integer", "minimum": 0},
+            "tail": _SECONDS,
+            "output": {"type": "string", "minLength": 1,
+                       "description": "device, none, or a folder to write each utterance to"}}},
+    },
+}
+
+
+def merged(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Each section's defaults with the workstation's settings on top."""
+    return {k: {**v, **(config.get(k) or {})} for k, v in DEFAULTS.items()}

@@ -1,0 +1,1 @@
+"""Understanding: intents and CubeAction entities from a transcript, trained on the domain file."""

@@ -1,0 +1,134 @@
+"""From a transcript to an intent with the paper's CubeAction entities (5.7.4).
+
+The intent model scores the domain's intents; the scores of the cube intents that share an
+operation are added up, so the operation (pick, place, pick_place, ...) is decided first.
+The tag model marks each word as a source, destination or relative letter, colour, "spot" or
+"gripper".  The entities are assembled from the tags, the operation's implicit sides are
+filled in (picking ends in the gripper, giving with the user), and the intent's name follows
+from the operation and which sides are pointed at, so name and entities always agree.
+
+Entities of a cube command::
+
+    {"source": {"letter": "A", "color": "black", "position": None},
+     "destination": {"letter": None, "color": None, "position": "spot"}}
+
+``position`` is None, "spot" (where the user points), [0, 0, -1] (the gripper) or [0, 0, 99]
+(the user's hand).  "On top of the B" puts the B into the destination (the cube logic reads a
+destination with a letter as "on that cube"); "next to the white A" adds ``"relation":
+"next_to"`` and ``"relative_to": {"letter": "A", "color": "white"}`` with no destination
+position (the interaction picks the free cell).  An empty source in place or give ("give me
+the block") is the paper's ambiguous case: the held cube or the one pointed at.  Words tagged
+as a letter that name none are listed under ``"unknown"``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER
+
+from ..domain import Domain
+from .features import sentence_features, token_features, tokens
+from .softmax import SoftmaxModel
+
+UNKNOWN = "unknown"
+_SIDE_POSITION = {"gripper": list(IN_GRIPPER), "user": list(WITH_USER)}
+
+
+def empty_cube() -> dict[str, Any]:
+    return {"letter": None, "color": None, "position": None}
+
+
+@dataclass(frozen=True)
+class Understood:
+    name: str
+    confidence: float
+    entities: dict[str, Any] = field(default_factory=dict)
+    text: str = ""
+
+
+class Understanding:
+    """The NLU of one domain: ``understand(text) -> Understood``."""
+
+    def __init__(self, domain: Domain, intents: SoftmaxModel, tags: SoftmaxModel,
+                 min_confidence: float = 0.45) -> None:
+        self.domain = domain
+        self.intents = intents
+        self.tags = tags
+        self.min_confidence = min_confidence
+        self.group = {n: (s.operation or n) for n, s in domain.intents.items()}
+        self.variants = {(s.operation, s.pointing): n for n, s in domain.intents.items() if s.operation}
+        self.letter_of = {w: x for x, ws in domain.letter_names.items() for w in ws}
+        self.colors = {}
+        for slot, values in domain.grammar.slots.items():
+            if domain.grammar.entity[slot] == slot:
+                for value, phrases in values.items():
+                    for p in phrases:
+                        if p[0] == "word":
+                            self.colors[p[1]] = value
+
+    def __call__(self, text: str) -> Understood:
+        words = tokens(text)
+        if not words:
+            return Understood(UNKNOWN, 0.0, {}, text)
+        p = self.intents.probabilities(sentence_features(words))
+        groups: dict[str, float] = {}
+        for label, prob in zip(self.intents.labels, p):
+            g = self.group.get(label, label)
+            groups[g] = groups.get(g, 0.0) + float(prob)
+        best = max(groups, key=groups.__getitem__)
+        conf = groups[best]
+        if best == UNKNOWN or conf < self.min_confidence:
+            known = max((v for k, v in groups.items() if k != UNKNOWN), default=0.0)
+            return Understood(UNKNOWN, round(min(known, 1 - groups.get(UNKNOWN, 0.0)), 3), {}, text)
+        if best not in self.domain.operations:
+            return Understood(best, round(conf, 3), {}, text)
+        entities = self.entities(words, best)
+        pointing = {(False, False): "none", (True, False): "source", (False, True): "destination",
+                    (True, True): "both"}[(entities["source"]["position"] == SPOT,
+                                           entities["destination"]["position"] == SPOT)]
+        name = self.variants.get((best, pointing)) or self.variants.get((best, "none"), best)
+        return Understood(name, round(conf, 3), entities, text)
+
+    def tag(self, words: list[str]) -> list[str]:
+        probs = self.tags.predict_many(token_features(words))
+        return [self.tags.labels[i] for i in probs.argmax(axis=1)]
+
+    def entities(self, words: list[str], operation: str, tags: list[str] | None = None) -> dict[str, Any]:
+        """The CubeAction entities of ``words`` (tagged by the model unless ``tags`` are given)."""
+        cubes = {"source": empty_cube(), "destination": empty_cube(),
+                 "relative": {"letter": None, "color": None}}
+        unknown = []
+        for word, tag in zip(words, tags if tags is not None else self.tag(words)):
+            if not tag:
+                continue
+            role, _, what = tag.partition(".")
+            cube = cubes[role]
+            if what == "letter":
+                letter = word.upper() if len(word) == 1 else self.letter_of.get(word)
+                if letter is None or not ("A" <= letter <= "Z"):
+                    unknown.append(word)
+                elif cube["letter"] is None:
+                    cube["letter"] = letter
+            elif what == "color":
+                if word in self.colors and cube["color"] is None:
+                    cube["color"] = self.colors[word]
+            elif role != "relative":
+                cube["position"] = SPOT if what == "spot" else list(IN_GRIPPER)
+        for role in ("source", "destination"):   # a letter names the cube: "that A" needs no pointing
+            if cubes[role]["letter"] and cubes[role]["position"] == SPOT:
+                cubes[role]["position"] = None
+        sides = self.domain.operations[operation]
+        for role in ("source", "destination"):
+            side = sides[role]
+            if side in ("user",) or (side == "gripper" and role == "destination"):
+                cubes[role] = {"letter": None, "color": None, "position": _SIDE_POSITION[side]}
+        out: dict[str, Any] = {"source": cubes["source"], "destination": cubes["destination"]}
+        relative = cubes["relative"]
+        if relative["letter"] or relative["color"]:
+            out["relation"] = "next_to"
+            out["relative_to"] = relative
+        if unknown:
+            out["unknown"] = unknown
+        return out

@@ -1,0 +1,208 @@
+"""The speech pipeline of Figure 15: frames -> VAD -> wake word -> STT -> NLU -> messages.
+
+It is asleep until a segment starts with the wake phrase, then listens for ``listen`` seconds
+(or until a command has been heard); with ``wake_required: false`` it always listens.  While a
+segment is open it publishes the partial transcript every ``partial_every`` seconds
+(``Utterance(final=False)``) so the screen can show the words (5.7.3).  When the voice pauses
+it asks the NLU whether the words so far make a whole command; if so the segment ends after
+the endpointer's ``quick_silence``, otherwise only after the longer ``silence``, so that "put
+the black A ... on the B" is not cut but "yes" is answered at once.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from rosa.engine.messages import Intent, Utterance
+
+from .audio import FRAME, FRAME_S, Frame
+from .nlu.understand import UNKNOWN, Understanding
+from .stt import Recognizer
+from .tts import MicGate
+from .vad import Endpointer
+from .wake import WakeDetector, strip_phrase
+
+Publish = Callable[[str, Any], None]
+_SILENCE = np.zeros(FRAME, np.int16)
+
+
+@dataclass
+class PipelineConfig:
+    wake_required: bool = True
+    listen: float = 6.0             # seconds the microphone stays open after the wake word
+    partial_every: float = 0.3
+    min_voiced: float = 0.12        # shorter segments are clicks or breaths, never commands
+    complete_confidence: float = 0.7
+
+
+class SpeechPipeline:
+    def __init__(self, endpointer: Endpointer, recognizer: Recognizer, wake: WakeDetector,
+                 understand: Understanding, gate: MicGate, publish: Publish,
+                 config: PipelineConfig | None = None) -> None:
+        self.ep, self.stt, self.wake, self.nlu = endpointer, recognizer, wake, understand
+        self.gate, self.publish = gate, publish
+        self.c = config or PipelineConfig()
+        self.listen_until: float | None = None
+        self.in_segment = False
+        self.checked = False
+        self.last_partial = ""
+        self.next_partial = 0.0
+        self.speech_start = 0.0
+        self.finish_seconds = 0.0       # wall time the last segment end took (for the benchmark)
+        self.denoise: Any = None
+
+    @property
+    def listening(self) -> bool:
+        return not self.c.wake_required or self.listen_until is not None
+
+    @property
+    def state(self) -> str:
+        return "listening" if self.listening else "asleep"
+
+    def listen(self, now: float, seconds: float | None = None) -> None:
+        """Open the microphone without the wake word (a question was asked)."""
+        self.listen_until = now + (self.c.listen if seconds is None else seconds)
+
+    def sleep(self) -> None:
+        self.listen_until = None
+
+    def tick(self, now: float) -> None:
+        if self.listen_until is not None and not self.in_segment and now > self.listen_until:
+            self.listen_until = None
+
+    # -- audio --------------------------------------------------------------------------
+    def process(self, frames: list[Frame]) -> None:
+        for frame in frames:
+            if self.gate.is_closed(frame.t):
+                frame = Frame(frame.t, _SILENCE)
+            if self.denoise is not None:
+                frame = self.denoise(frame)
+                if frame is None:
+                    continue
+            for kind, data in self.ep(frame):
+                if kind == "start":
+                    self._start(data)
+                elif kind == "audio":
+                    self._audio(data)
+                else:
+                    self._end(frame.t + FRAME_S)
+            if self.in_segment:
+                self._check_complete(frame)
+
+    def _start(self, frames: list[Frame]) -> None:
+        self.in_segment, self.checked, self.last_partial = True, False, ""
+        self.speech_start = frames[0].t + max(0.0, len(frames) * FRAME_S - 2 * self.ep.c.onset)
+        self.next_partial = frames[0].t + self.c.partial_every
+        self.stt.start()
+        self.wake.start()
+        for f in frames:
+            self.stt.feed(f.samples)
+            self.wake.feed(f.samples)
+
+    def _audio(self, frame: Frame) -> None:
+        self.stt.feed(frame.samples)
+        self.wake.feed(frame.samples)
+        if frame.t >= self.next_partial:
+            self.next_partial = frame.t + self.c.partial_every
+            text = self._command_words(self.stt.partial())
+            if text and text != self.last_partial:
+                self.last_partial = text
+                self.publish("utterance", Utterance(text=text, confidence=0.5, final=False,
+                                                    start=self.speech_start, end=frame.t + FRAME_S))
+
+    def _command_words(self, text: str) -> str | None:
+        """The words of a command in ``text``: after the wake phrase while asleep."""
+        heard, rest = strip_phrase(self.wake.phrase, text)
+        if self.listening:
+            return rest
+        return rest if heard else None
+
+    def _check_complete(self, frame: Frame) -> None:
+        quiet = frame.t + FRAME_S - self.ep.last_voice
+        if quiet < FRAME_S:               # voice again: a new pause will be judged anew
+            self.checked = False
+            self.ep.complete = False
+            return
+        if self.checked or quiet < self.ep.c.hangover:
+            return
+        self.checked = True
+        text = self.stt.partial()
+        heard, rest = strip_phrase(self.wake.phrase, text)
+        if not self.listening and not heard:
+            self.ep.complete = True       # not for us: end it soon
+        elif not rest:
+            self.ep.complete = heard      # the wake phrase alone
+        else:
+            self.ep.complete = self.is_complete(rest)
+
+    def is_complete(self, text: str) -> bool:
+        u = self.nlu(text)
+        if u.name == UNKNOWN or u.confidence < self.c.complete_confidence:
+            return False
+        if not u.entities:
+            return True
+        sides = self.nlu.domain.operations[self.nlu.domain.intents[u.name].operation]
+        src, dst = u.entities["source"], u.entities["destination"]
+        if sides["source"] == "table" and not any(src.values()):
+            return False
+        return sides["destination"] != "table" or any(dst.values()) or "relation" in u.entities
+
+    def _end(self, t: float) -> None:
+        began = time.perf_counter()
+        self.in_segment = False
+        transcript = self.stt.finish()
+        heard, rest = self.wake.heard(transcript.text)
+        end = self.ep.last_voice
+        if self.ep.voiced >= self.c.min_voiced:
+            if not self.listening:
+                if heard:
+                    self.publish("wake_word", Utterance(text=self.wake.phrase, start=self.speech_start,
+                                                        confidence=transcript.confidence, end=end))
+                    self.listen(t)
+                    if rest:
+                        self._final(rest, transcript.confidence, end)
+            else:
+                if rest:
+                    self._final(rest, transcript.confidence, end)
+        self.finish_seconds = time.perf_counter() - began
+
+    def _final(self, text: str, confidence: float, end: float) -> None:
+        self.publish("utterance", Utterance(text=text, confidence=confidence, final=True,
+                                            start=self.speech_start, end=end))
+        self.understood(text, confidence, end)
+        if self.c.wake_required:
+            self.listen_until = None
+
+    def understood(self, text: str, confidence: float, t: float) -> None:
+        u = self.nlu(text)
+        self.publish("intent", Intent(name=u.name, entities=u.entities, text=text,
+                                      confidence=round(u.confidence * (0.5 + 0.5 * confidence), 3),
+                                      timestamp=t))
+
+
+def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: list[str],
+             gate: MicGate, publish: Publish, cache: Any = None) -> SpeechPipeline:
+    """The pipeline the merged config ``c`` (see :mod:`.config`) describes."""
+    from .stt import PocketsphinxRecognizer
+    from .vad import EndpointerConfig, make_vad
+    from .vocab import build
+    from .wake import make_wake
+
+    wake, vad, stt = c["wake"], c["vad"], c["stt"]
+    vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
+    endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
+        **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
+                               "quick_silence", "max_length")}))
+    recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"))
+    detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])
+    pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
+                              PipelineConfig(wake_required=wake["required"], listen=wake["listen"],
+                                             partial_every=stt["partial_every"]))
+    if stt.get("denoise"):
+        from .denoise import Denoiser
+        pipeline.denoise = Denoiser(float(stt["denoise"]))
+    return pipeline

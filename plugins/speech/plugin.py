@@ -1,0 +1,219 @@
+"""``SpeechPlugin``: the speech module (paper 5.7) as an engine plugin.
+
+Config (every key optional; defaults in :mod:`.config`)::
+
+    plugins:
+      - use: speech
+        config:
+          source: microphone            # or wav: only audio injected on `audio_file`
+          wav_dir: ../tests/fixtures/speech   # where relative `audio_file` paths start
+          letters: auto                 # the letters of the cubes in the scene
+          wake: {phrase: hey rosa, detector: grammar, listen: 6}
+          vad: {engine: webrtc, hangover: 0.15, silence: 0.6, max_length: 10}
+          stt: {model: domain}          # domain | grammar | general
+          tts: {voice: en-us, rate: 175, pitch: 50, output: device}
+
+On a simulated clock (scenarios, tests) the audio is processed in ``rosa_tick``, frame by frame
+as the clock passes, so every run is the same; on the wall clock a worker thread does it and
+publishes through the bus, so decoding never delays the engine loop.
+
+Publishes ``wake_word`` (Utterance), ``utterance`` (partial, then final) and ``intent``;
+speaks every ``say``.  Scenarios inject audio on ``audio_file`` (AudioFile) and text on
+``speech_text`` (SpeechText).  Actions: ``speech_listen: {seconds}`` opens the microphone
+without the wake word (after a question), ``speech_sleep`` closes it.  The blackboard key
+``speech_state`` is asleep, listening or speaking.  An Intent's confidence is the NLU's,
+scaled by the recogniser's word confidence (``nlu * (0.5 + 0.5 * stt)``).
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+from typing import Any
+
+from rosa.engine import hookimpl
+from rosa.engine.actions import ActionSpec
+from rosa.engine.errors import ConfigError
+from rosa.engine.messages import Say, Utterance
+
+from .audio import Microphone, WavPlayer, read_wav
+from .config import SCHEMA, merged
+from .domain import DEFAULT_DOMAIN, LETTERS, load_domain
+from .errors import SpeechError
+from .messages import AudioFile, SpeechText
+from .nlu import train as nlu_train
+from .pipeline import SpeechPipeline, assemble
+from .tts import MicGate, Speaker
+
+
+class SpeechPlugin:
+    def __init__(self) -> None:
+        self.context: Any = None
+        self.config: dict[str, Any] = {}
+        self.c: dict[str, dict[str, Any]] = {}
+        self.domain: Any = None
+        self.nlu: Any = None
+        self.pipeline: SpeechPipeline | None = None
+        self.player = WavPlayer()
+        self.mic: Microphone | None = None
+        self.speaker: Speaker | None = None
+        self.gate = MicGate()
+        self.state = ""
+        self.lock = threading.Lock()
+        self.worker: threading.Thread | None = None
+        self.stopping = threading.Event()
+
+    # -- declaration --------------------------------------------------------------------
+    @hookimpl
+    def rosa_config_schema(self) -> dict[str, Any]:
+        return SCHEMA
+
+    @hookimpl
+    def rosa_configure(self, config: dict[str, Any], context: Any) -> None:
+        self.context, self.config, self.c = context, config, merged(config)
+        path = context.path(config["domain"]) if "domain" in config else DEFAULT_DOMAIN
+        try:
+            self.domain = load_domain(path)
+        except ConfigError as exc:
+            raise SpeechError(f"config.domain: {exc}") from None
+        model = context.path(config["nlu_model"]) if "nlu_model" in config else None
+        self.nlu = nlu_train.load(self.domain, model, **self.c["nlu"])
+
+    @hookimpl
+    def rosa_cli_commands(self) -> dict[str, Any]:
+        from .cli import main
+        return {"speech": main}
+
+    @hookimpl
+    def rosa_topics(self) -> dict[str, type]:
+        return {"audio_file": AudioFile, "speech_text": SpeechText}
+
+    @hookimpl
+    def rosa_blackboard(self) -> dict[str, Any]:
+        return {"speech_state": "asleep"}
+
+    @hookimpl
+    def rosa_actions(self) -> dict[str, ActionSpec]:
+        return {
+            "speech_listen": ActionSpec(
+                self._listen, {"type": "object", "additionalProperties": False,
+                               "properties": {"seconds": {"type": "number", "minimum": 0}}},
+                primary="seconds", description="listen for a command without the wake word"),
+            "speech_sleep": ActionSpec(self._sleep, {"type": "object", "additionalProperties": False},
+                                       description="stop listening until the wake word"),
+        }
+
+    # -- run ----------------------------------------------------------------------------
+    @hookimpl
+    def rosa_start(self, context: Any) -> None:
+        self.context = context
+        c = self.c
+        sim = type(context.clock).__name__ == "SimClock"
+        if c["tts"]["enabled"]:
+            t = c["tts"]
+            output = t["output"] if t["output"] in ("device", "none") else str(context.path(t["output"]))
+            try:
+                self.speaker = Speaker(t["voice"], t["rate"], t["pitch"], t["word_gap"], t["tail"],
+                                       output, sync=sim, clock=context.clock.now, log=context.log)
+                self.gate = self.speaker.gate
+            except SpeechError as exc:
+                if "no voice" in str(exc):
+                    raise
+                context.log(f"{exc}; the robot stays silent")   # hearing still works
+        cache = context.path(self.config["cache"]) if "cache" in self.config else None
+        self.pipeline = assemble(c, self.nlu, self._letters(), self.gate, context.publish, cache)
+        if self.config.get("source", "wav") == "microphone":
+            self.mic = Microphone(context.clock.now, self.config.get("device"))
+            self.mic.start()
+        if not sim:
+            self.stopping.clear()
+            self.worker = threading.Thread(target=self._work, name="rosa-speech", daemon=True)
+            self.worker.start()
+
+    def _work(self) -> None:
+        """Live: hear what has arrived, every 10 ms, off the engine loop."""
+        while not self.stopping.wait(0.01):
+            try:
+                self._hear(self.context.clock.now())
+            except Exception as exc:      # a bug must not kill the thread silently
+                self.context.log(f"speech: {type(exc).__name__}: {exc}")
+
+    def _hear(self, now: float) -> None:
+        with self.lock:
+            frames = self.player.due(now)
+            if self.mic is not None:
+                frames = sorted(frames + self.mic.due(now), key=lambda f: f.t)
+            self.pipeline.process(frames)
+            self.pipeline.tick(now)
+
+    def _wav(self, name: str) -> Path:
+        path = Path(name).expanduser()
+        if path.is_absolute():
+            return path
+        if "wav_dir" in self.config:
+            return self.context.path(self.config["wav_dir"]) / path
+        return self.context.path(name)
+
+    def _letters(self) -> list[str]:
+        letters = self.config.get("letters", "auto")
+        if letters != "auto":
+            return sorted(set(letters))
+        scene = self.context.blackboard.get("scene") or ()
+        found = sorted({c.letter for c in scene if getattr(c, "letter", None)})
+        return found or LETTERS
+
+    @hookimpl
+    def rosa_subscriptions(self) -> list[str]:
+        return ["audio_file", "speech_text", "say"]
+
+    @hookimpl
+    def rosa_message(self, topic: str, message: Any) -> None:
+        now = self.context.clock.now()
+        try:
+            if topic == "audio_file":
+                samples = read_wav(self._wav(message.path))
+                with self.lock:
+                    self.player.add(samples, now)
+            elif topic == "speech_text" and isinstance(message, SpeechText) and self.pipeline:
+                self.context.publish("utterance", Utterance(text=message.text, confidence=message.confidence,
+                                                            start=now, end=now))
+                self.pipeline.understood(message.text, message.confidence, now)
+            elif topic == "say" and isinstance(message, Say) and self.speaker is not None:
+                self.speaker.say(message, now)
+        except SpeechError as exc:       # a user's mistake: said once, the plugin goes on
+            self.context.log(str(exc))
+            self.context.runtime.trace.emit("error", f"plugin:{self.context.name}", message=str(exc))
+
+    @hookimpl
+    def rosa_tick(self, now: float) -> None:
+        if self.pipeline is None:
+            return
+        if self.worker is None:
+            self._hear(now)
+        state = "speaking" if self.gate.is_closed(now) else self.pipeline.state
+        if state != self.state:
+            self.state = state
+            self.context.blackboard.set("speech_state", state)
+
+    @hookimpl
+    def rosa_stop(self) -> None:
+        if self.worker is not None:
+            self.stopping.set()
+            self.worker.join(timeout=5)
+            self.worker = None
+        if self.mic is not None:
+            self.mic.stop()
+            self.mic = None
+        if self.speaker is not None:
+            self.speaker.stop()
+
+    # -- actions ------------------------------------------------------------------------
+    def _listen(self, ctx: Any, seconds: float | None = None) -> None:
+        if self.pipeline is not None:
+            with self.lock:
+                self.pipeline.listen(ctx.now, seconds)
+
+    def _sleep(self, ctx: Any) -> None:
+        if self.pipeline is not None:
+            with self.lock:
+                self.pipeline.sleep()

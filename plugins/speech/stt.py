@@ -1,0 +1,113 @@
+"""Speech-to-text with pocketsphinx (its en-us model ships inside the wheel).
+
+Three language models, chosen in the config (``stt.model``):
+
+- ``domain`` (default): a trigram model of sentences generated from the domain file, the
+  wake phrase in front of a share of them, over a dictionary of the domain's words only;
+- ``grammar``: the domain file's templates as a JSGF grammar (stricter, slower);
+- ``general``: pocketsphinx's own general English model and full dictionary, no domain
+  knowledge -- the benchmark's baseline.
+
+A little noise (``dither``) is added to every frame: digital silence, as from a synthesiser
+or a muted input, otherwise throws the recogniser's noise and level estimates off.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from .errors import SpeechError
+from .vocab import Vocabulary, model_path
+
+_FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "+NOISE+", "[SPEECH]", "+SPEECH+"}
+
+
+@dataclass(frozen=True)
+class Transcript:
+    text: str
+    confidence: float
+
+
+class Recognizer(Protocol):
+    def start(self) -> None: ...
+    def feed(self, samples: np.ndarray) -> None: ...
+    def partial(self) -> str: ...
+    def finish(self) -> Transcript: ...
+
+
+class PocketsphinxRecognizer:
+    """One decoder, one segment at a time; cepstral normalisation carries over segments."""
+
+    def __init__(self, vocab: Vocabulary | None, model: str = "domain", dither: float = 100.0,
+                 options: dict[str, object] | None = None) -> None:
+        try:
+            from pocketsphinx import Decoder
+        except ImportError:
+            raise SpeechError("speech-to-text needs the package pocketsphinx: "
+                              "pip install 'rosa-engine[speech]'") from None
+        config: dict[str, object] = {"loglevel": "FATAL", "hmm": str(model_path("en-us/en-us"))}
+        if model == "general":
+            config |= {"lm": str(model_path("en-us/en-us.lm.bin")),
+                       "dict": str(model_path("en-us/cmudict-en-us.dict"))}
+        elif vocab is None:
+            raise SpeechError(f"stt model {model!r} needs the domain vocabulary")
+        elif model == "domain":
+            config |= {"lm": str(vocab.lm), "dict": str(vocab.dictionary)}
+        elif model == "grammar":
+            config |= {"jsgf": str(vocab.jsgf), "dict": str(vocab.dictionary)}
+        else:
+            raise SpeechError(f"unknown stt model {model!r}; expected domain, grammar or general")
+        options = dict(options or {})
+        # The first segments are decoded twice: the recogniser's cepstral mean starts from the
+        # model's training data and is only right for this microphone after some speech.
+        self.warm_up = int(options.pop("warm_up", 2))
+        self.segments = 0
+        config |= options
+        try:
+            self.decoder = Decoder(**config)
+        except Exception as exc:
+            raise SpeechError(f"pocketsphinx could not load the {model} model: {exc}") from None
+        self.model = model
+        self.dither = dither
+        self.audio: list[bytes] = []
+        self.rng = np.random.default_rng(0)
+        self.active = False
+
+    def start(self) -> None:
+        self.rng = np.random.default_rng(0)     # the same audio gives the same text
+        self.decoder.start_utt()
+        self.active = True
+        self.audio = []
+
+    def feed(self, samples: np.ndarray) -> None:
+        x = samples.astype(np.float32)
+        if self.dither:
+            x += self.rng.normal(0.0, self.dither, len(x)).astype(np.float32)
+        raw = np.clip(x, -32768, 32767).astype(np.int16).tobytes()
+        self.audio.append(raw)
+        self.decoder.process_raw(raw)
+
+    def partial(self) -> str:
+        hyp = self.decoder.hyp()
+        return hyp.hypstr if hyp is not None else ""
+
+    def finish(self) -> Transcript:
+        if not self.active:
+            return Transcript("", 0.0)
+        self.decoder.end_utt()
+        self.active = False
+        self.segments += 1
+        if self.segments <= self.warm_up:      # again, with the mean of this segment
+            self.decoder.start_utt()
+            self.decoder.process_raw(b"".join(self.audio), full_utt=True)
+            self.decoder.end_utt()
+        hyp = self.decoder.hyp()
+        if hyp is None or not hyp.hypstr:
+            return Transcript("", 0.0)
+        probs = [s.prob for s in self.decoder.seg() if s.word not in _FILLERS]
+        conf = float(np.mean(probs)) if probs else 0.0
+        words = [w for w in hyp.hypstr.split() if w not in _FILLERS]
+        return Transcript(" ".join(words), round(min(max(conf, 0.0), 1.0), 3))

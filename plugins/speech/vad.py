@@ -1,0 +1,154 @@
+"""Voice activity: WebRTC VAD or Silero VAD per frame, and an endpointer that cuts segments.
+
+The endpointer keeps ``pre_roll`` of audio before the onset and goes on for ``hangover``
+after the last voiced frame, so that a short "yes" or a single letter is never clipped (the
+paper's failure, 8.3); it ends a segment after ``silence`` without voice, or sooner
+(``quick_silence``) when the caller says the words so far are complete, and always after
+``max_length``.  Times are frame times, so the same audio gives the same segments.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from .audio import FRAME_S, RATE, Frame
+from .errors import SpeechError
+
+
+class Vad(Protocol):
+    def __call__(self, samples: np.ndarray) -> float:
+        """Probability that the frame holds speech, 0 to 1."""
+
+    def reset(self) -> None: ...
+
+
+class WebRtcVad:
+    """Google's WebRTC VAD (the paper's, 5.7.2); ``aggressiveness`` 0 (lenient) to 3."""
+
+    def __init__(self, aggressiveness: int = 2) -> None:
+        try:
+            import webrtcvad
+        except ImportError:
+            raise SpeechError("vad 'webrtc' needs the package webrtcvad-wheels: "
+                              "pip install 'rosa-engine[speech]'") from None
+        self.vad = webrtcvad.Vad(aggressiveness)
+
+    def __call__(self, samples: np.ndarray) -> float:
+        return 1.0 if self.vad.is_speech(samples.tobytes(), RATE) else 0.0
+
+    def reset(self) -> None:
+        pass
+
+
+class SileroVad:
+    """Silero VAD (its model ships inside the silero-vad wheel), run on 512-sample windows."""
+
+    WINDOW = 512
+
+    def __init__(self) -> None:
+        try:
+            import torch
+            from silero_vad import load_silero_vad
+        except ImportError:
+            raise SpeechError("vad 'silero' needs torch and silero-vad: install torch, then "
+                              "pip install 'rosa-engine[speech]'") from None
+        torch.set_num_threads(1)
+        self.torch = torch
+        self.model = load_silero_vad()
+        self.buffer = np.zeros(0, np.float32)
+        self.last = 0.0
+
+    def __call__(self, samples: np.ndarray) -> float:
+        self.buffer = np.concatenate([self.buffer, samples.astype(np.float32) / 32768.0])
+        probs = []
+        while len(self.buffer) >= self.WINDOW:
+            chunk, self.buffer = self.buffer[: self.WINDOW], self.buffer[self.WINDOW:]
+            with self.torch.no_grad():
+                probs.append(float(self.model(self.torch.from_numpy(chunk), RATE)))
+        if probs:
+            self.last = max(probs)
+        return self.last
+
+    def reset(self) -> None:
+        self.model.reset_states()
+        self.buffer = np.zeros(0, np.float32)
+        self.last = 0.0
+
+
+def make_vad(name: str, aggressiveness: int = 2) -> Vad:
+    if name == "auto":
+        try:
+            return SileroVad()
+        except SpeechError:
+            return WebRtcVad(aggressiveness)
+    if name == "webrtc":
+        return WebRtcVad(aggressiveness)
+    if name == "silero":
+        return SileroVad()
+    raise SpeechError(f"unknown vad {name!r}; expected auto, webrtc or silero")
+
+
+@dataclass
+class EndpointerConfig:
+    threshold: float = 0.5        # frame is voiced above this probability
+    onset: float = 0.09           # voiced time (within 2x this) that opens a segment
+    pre_roll: float = 0.3
+    hangover: float = 0.1         # audio kept after the last voiced frame
+    silence: float = 0.5          # silence that ends a segment
+    quick_silence: float = 0.12   # ... when the words so far are complete
+    max_length: float = 10.0
+
+
+class Endpointer:
+    """Frames in; ``("start", [frames])``, ``("audio", frame)`` and ``("end", reason)`` out."""
+
+    def __init__(self, vad: Vad, config: EndpointerConfig | None = None) -> None:
+        self.vad = vad
+        self.c = config or EndpointerConfig()
+        self.history: deque[tuple[Frame, bool]] = deque(maxlen=max(1, round(self.c.pre_roll / FRAME_S)))
+        self.window: deque[bool] = deque(maxlen=max(2, round(2 * self.c.onset / FRAME_S)))
+        self.active = False
+        self.start_t = 0.0
+        self.last_voice = 0.0
+        self.voiced = 0.0          # voiced seconds in the current segment
+        self.complete = False      # set by the caller from the partial hypothesis
+
+    def reset(self) -> None:
+        self.active = False
+        self.history.clear()
+        self.window.clear()
+        self.vad.reset()
+
+    def __call__(self, frame: Frame) -> list[tuple[str, object]]:
+        voiced = self.vad(frame.samples) >= self.c.threshold
+        if not self.active:
+            self.history.append((frame, voiced))
+            self.window.append(voiced)
+            if sum(self.window) * FRAME_S >= self.c.onset:
+                self.active, self.complete = True, False
+                frames = [f for f, _ in self.history]
+                self.start_t, self.last_voice = frames[0].t, frame.t + FRAME_S
+                self.voiced = sum(self.window) * FRAME_S
+                self.history.clear()
+                self.window.clear()
+                return [("start", frames)]
+            return []
+        out: list[tuple[str, object]] = []
+        if voiced:
+            self.last_voice = frame.t + FRAME_S
+            self.voiced += FRAME_S
+        quiet = frame.t + FRAME_S - self.last_voice
+        if quiet <= self.c.hangover or voiced:
+            out.append(("audio", frame))
+        limit = self.c.quick_silence if self.complete else self.c.silence
+        if quiet >= limit:
+            out.append(("end", "silence"))
+        elif frame.t + FRAME_S - self.start_t >= self.c.max_length:
+            out.append(("end", "max_length"))
+        if out and out[-1][0] == "end":
+            self.active = False
+        return out

@@ -1,0 +1,130 @@
+"""What the recogniser may hear, generated from the domain file: dictionary, JSGF, n-gram LM.
+
+Pronunciations come from the CMU dictionary that ships inside the ``pocketsphinx`` wheel,
+then from the domain file's ``pronunciations``; letters are written as one capital each and
+get their letter-name pronunciation (``B`` is ``B IY``, never the article ``a``).  The files
+are written once per (domain, letters, wake phrase) into a cache folder and reused.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import random
+import tempfile
+from contextlib import redirect_stdout
+from dataclasses import dataclass
+from pathlib import Path
+
+from .domain import Domain
+from .errors import SpeechError
+
+# Letter names in CMU phones (en-us), with the British "zed" as a second Z.
+LETTER_PHONES: dict[str, list[str]] = {
+    "A": ["EY"], "B": ["B IY"], "C": ["S IY"], "D": ["D IY"], "E": ["IY"], "F": ["EH F"],
+    "G": ["JH IY"], "H": ["EY CH"], "I": ["AY"], "J": ["JH EY"], "K": ["K EY"], "L": ["EH L"],
+    "M": ["EH M"], "N": ["EH N"], "O": ["OW"], "P": ["P IY"], "Q": ["K Y UW"], "R": ["AA R"],
+    "S": ["EH S"], "T": ["T IY"], "U": ["Y UW"], "V": ["V IY"], "W": ["D AH B AH L Y UW"],
+    "X": ["EH K S"], "Y": ["W AY"], "Z": ["Z IY", "Z EH D"],
+}
+LM_SENTENCES = 30_000
+
+
+def model_path(sub: str = "") -> Path:
+    from pocketsphinx import get_model_path
+    return Path(get_model_path(sub))
+
+
+def cmudict() -> dict[str, list[str]]:
+    """The bundled CMU dictionary: word -> pronunciations."""
+    out: dict[str, list[str]] = {}
+    with open(model_path("en-us/cmudict-en-us.dict"), encoding="utf-8") as f:
+        for line in f:
+            word, _, phones = line.partition(" ")
+            out.setdefault(word.split("(")[0], []).append(phones.split("#")[0].strip())
+    return out
+
+
+def pronunciations(words: set[str], letters: list[str], domain: Domain,
+                   where: str) -> dict[str, list[str]]:
+    """A pronunciation for every word, or a SpeechError naming the words that have none."""
+    cmu = cmudict()
+    out: dict[str, list[str]] = {}
+    missing = []
+    for w in sorted(words):
+        phones = domain.pronunciations.get(w) or cmu.get(w.lower())
+        if phones:
+            out[w] = phones
+        else:
+            missing.append(w)
+    if missing:
+        raise SpeechError(f"{where}: no pronunciation for {', '.join(repr(m) for m in missing)}; add "
+                          f"them under `pronunciations:` in {domain.file} (CMU phones, e.g. "
+                          f"rosa: [R OW Z AH])")
+    for x in letters:
+        out[x] = LETTER_PHONES[x]
+    return out
+
+
+def write_dict(entries: dict[str, list[str]], path: Path) -> None:
+    with open(path, "w", encoding="utf-8") as f:
+        for word, phones in entries.items():
+            for i, p in enumerate(phones):
+                f.write(f"{word}{'' if i == 0 else f'({i + 1})'} {p}\n")
+
+
+def lm_corpus(domain: Domain, letters: list[str], wake: str | None = None, n: int = LM_SENTENCES,
+              seed: int = 7) -> list[str]:
+    """Sentences for the n-gram model: every intent in proportion to its variety, and the
+    wake phrase alone and in front of a fifth of them (it is heard by the same model)."""
+    rng = random.Random(seed)
+    names = [k for k, v in domain.intents.items() if not v.unknown]
+    weights = [4.0 if domain.intents[k].operation else 2.0 for k in names]
+    out = [" ".join(w for w, _ in domain.sample(k, rng, letters))
+           for k in rng.choices(names, weights, k=n)]
+    out += [" ".join(w for w, _ in domain.sample(k, rng, letters))
+            for k, v in domain.intents.items() if v.unknown for _ in range(3)]
+    if wake:
+        out += [wake] * (n // 10) + [f"{wake} {s}" for s in rng.sample(out, n // 5)]
+    return out
+
+
+def arpa(sentences: list[str], path: Path) -> None:
+    from pocketsphinx.lm import ArpaBoLM
+    with redirect_stdout(io.StringIO()):
+        lm = ArpaBoLM(text="\n".join(sentences), add_start=True, discount_mass=0.3)
+        lm.compute()
+        lm.write_file(str(path))
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """The files a pocketsphinx decoder is built from."""
+
+    dictionary: Path
+    jsgf: Path
+    lm: Path
+    words: frozenset[str]
+
+
+def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | None = None,
+          where: str = "speech") -> Vocabulary:
+    """Write (or reuse) the dictionary, grammar and LM for this domain and letter set."""
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|4"
+    key = hashlib.sha256(text.encode()).hexdigest()[:16]
+    folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
+    words = domain.vocabulary() | set(wake.split() if wake else ())
+    voc = Vocabulary(folder / "domain.dict", folder / "domain.jsgf", folder / "domain.arpa",
+                     frozenset(words | set(letters)))
+    if voc.lm.exists() and voc.dictionary.exists() and voc.jsgf.exists():
+        return voc
+    folder.mkdir(parents=True, exist_ok=True)
+    tmp = folder / f"tmp-{random.getrandbits(32):08x}"
+    tmp.mkdir()
+    write_dict(pronunciations(words, letters, domain, where), tmp / "domain.dict")
+    (tmp / "domain.jsgf").write_text(domain.jsgf(letters), encoding="utf-8")
+    arpa(lm_corpus(domain, letters, wake), tmp / "domain.arpa")
+    for name in ("domain.dict", "domain.jsgf", "domain.arpa"):   # atomic: another run may race
+        (tmp / name).replace(folder / name)
+    tmp.rmdir()
+    return voc

@@ -1,0 +1,187 @@
+"""Each speech stage on audio made with espeak-ng: WAV input, VAD, wake word, STT, TTS."""
+
+from __future__ import annotations
+
+import importlib.util
+import shutil
+import wave
+
+import numpy as np
+import pytest
+
+if shutil.which("espeak-ng") is None:
+    pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)", allow_module_level=True)
+for _package in ("pocketsphinx", "webrtcvad"):
+    if importlib.util.find_spec(_package) is None:
+        pytest.skip(f"{_package} is not installed (pip install 'rosa-engine[speech]')",
+                    allow_module_level=True)
+
+from rosa.engine.messages import Say  # noqa: E402
+from rosa.plugins.speech.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
+from rosa.plugins.speech.config import merged  # noqa: E402
+from rosa.plugins.speech.domain import load_domain  # noqa: E402
+from rosa.plugins.speech.errors import SpeechError  # noqa: E402
+from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.pipeline import assemble  # noqa: E402
+from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end, write_wav  # noqa: E402
+from rosa.plugins.speech.tts import MicGate, Speaker  # noqa: E402
+from rosa.plugins.speech.vad import Endpointer, make_vad  # noqa: E402
+
+LETTERS = sorted(set("ABCRSTEMOPU"))
+SILERO = importlib.util.find_spec("silero_vad") is not None and importlib.util.find_spec("torch") is not None
+
+
+@pytest.fixture(scope="module")
+def nlu():
+    return nlu_train.load(load_domain())
+
+
+def run(nlu, audio: np.ndarray, gate: MicGate | None = None, **config):
+    """Play ``audio`` through a fresh pipeline; what it published, as (topic, message, t)."""
+    got = []
+    clock = {"t": 0.0}
+    pipe = assemble(merged(config), nlu, LETTERS, gate or MicGate(),
+                    lambda topic, m: got.append((topic, m, clock["t"])))
+    for f in frames_of(np.concatenate([audio, silence(1.0)]), 0.0):
+        clock["t"] = f.t + FRAME_S
+        pipe.process([f])
+        pipe.tick(f.t + FRAME_S)
+    return got
+
+
+def finals(got):
+    return [m.text for t, m, _ in got if t == "utterance" and m.final]
+
+
+def test_a_wav_file_of_any_rate_and_channels_becomes_16_khz_mono(tmp_path):
+    x = speak("hello")
+    stereo = np.repeat(np.round(np.interp(np.arange(0, len(x), 16000 / 44100), np.arange(len(x)), x))
+                       .astype(np.int16)[:, None], 2, axis=1)
+    path = tmp_path / "stereo.wav"
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(2)
+        w.setsampwidth(2)
+        w.setframerate(44100)
+        w.writeframes(stereo.tobytes())
+    y = read_wav(path)
+    assert y.dtype == np.int16 and abs(len(y) - len(x)) < 0.01 * RATE
+
+
+def test_a_bad_wav_file_is_one_sentence_naming_it(tmp_path):
+    bad = tmp_path / "notes.wav"
+    bad.write_text("not audio")
+    with pytest.raises(SpeechError, match=r"notes\.wav: not a readable PCM WAV file"):
+        read_wav(bad)
+    with pytest.raises(SpeechError, match=r"missing\.wav: audio file not found"):
+        read_wav(tmp_path / "missing.wav")
+
+
+@pytest.mark.parametrize("engine", ["webrtc", pytest.param("silero", marks=pytest.mark.skipif(
+    not SILERO, reason="torch and silero-vad are not installed"))])
+@pytest.mark.parametrize("word", ["yes", "B"])
+def test_a_short_word_survives_the_vad_whole(engine, word):
+    x = speak(word)
+    clip = np.concatenate([silence(0.5), x, silence(1.0)])
+    ep = Endpointer(make_vad(engine))
+    kept, ended = [], 0
+    for f in frames_of(clip, 0.0):
+        for kind, data in ep(f):
+            if kind == "start":
+                kept += data
+            elif kind == "audio":
+                kept.append(data)
+            else:
+                ended += 1
+    voice_start = 0.5 + np.argmax(np.abs(x) > 0.02 * np.abs(x).max()) / RATE
+    assert ended == 1
+    assert kept[0].t <= voice_start - 0.1                       # the onset is not clipped
+    assert kept[-1].t + FRAME_S >= 0.5 + speech_end(x)          # nor is the end
+
+
+def test_a_known_sentence_is_decoded(nlu):
+    got = run(nlu, np.concatenate([silence(0.3), speak("give me the black C")]), wake={"required": False})
+    assert finals(got) == ["give me the black C"]
+    intent = next(m for t, m, _ in got if t == "intent")
+    assert intent.name == "pick_give" and intent.entities["source"]["letter"] == "C"
+
+
+def test_partial_words_are_shown_while_the_user_speaks(nlu):
+    audio = np.concatenate([silence(0.3), speak("move the black S over there")])
+    got = run(nlu, audio, wake={"required": False})
+    partial = [(m, at) for topic, m, at in got if topic == "utterance" and not m.final]
+    final = [(m, at) for topic, m, at in got if topic == "utterance" and m.final]
+    assert len(partial) >= 2 and partial[0][0].text and len(final) == 1
+    assert all(at < final[0][1] for _, at in partial)
+    assert partial[-1][0].text != partial[0][0].text            # the words grow as they come
+
+
+def test_yes_is_heard_and_understood(nlu):
+    got = run(nlu, np.concatenate([silence(0.3), speak("yes")]), wake={"required": False})
+    assert [m.name for t, m, _ in got if t == "intent"] == ["yes"]
+
+
+def test_the_wake_word_fires_once_then_the_command_is_heard(nlu):
+    audio = np.concatenate([silence(0.3), speak("hey rosa"), silence(0.8), speak("give me the black C")])
+    got = run(nlu, audio)
+    assert [t for t, _, _ in got if t in ("wake_word", "intent")] == ["wake_word", "intent"]
+    assert finals(got) == ["give me the black C"]
+
+
+def test_without_the_wake_word_nothing_is_heard(nlu):
+    got = run(nlu, np.concatenate([silence(0.3), speak("give me the black C"), silence(0.5),
+                                   speak("the licence grants you the right to copy the program")]))
+    assert got == []
+
+
+def test_the_wake_word_is_heard_in_noise(nlu):
+    audio = mix(np.concatenate([silence(0.3), speak("hey rosa", "en-gb")]), 10.0)
+    assert [t for t, _, _ in run(nlu, audio)] == ["wake_word"]
+
+
+def test_tts_makes_audio_and_closes_the_microphone_meanwhile(nlu):
+    speaker = Speaker(output="none", sync=True)
+    speaker.say(Say(text="Which cube do you mean?", pause=0.2), 1.0)
+    start, text, samples = speaker.spoken[-1]
+    seconds = len(samples) / 22050
+    assert text == "Which cube do you mean?" and seconds > 1.0
+    assert np.abs(samples).max() > 1000
+    assert speaker.gate.is_closed(1.0) and speaker.gate.is_closed(1.0 + seconds + 0.2)
+    assert not speaker.gate.is_closed(1.0 + seconds + 0.35)
+    # what the microphone picks up meanwhile (the robot's own voice) is never heard
+    gate = MicGate()
+    gate.close(0.0, 4.0)
+    echo = np.concatenate([silence(0.3), speak("hey rosa"), silence(0.5), speak("give me the black C")])
+    assert run(nlu, echo, gate=gate) == []
+
+
+def test_rate_pitch_and_pause_change_the_audio():
+    speaker = Speaker(output="none", sync=True)
+    normal = speaker.synthesise(Say(text="hello there"))
+    assert len(speaker.synthesise(Say(text="hello there", rate=2.0))) < 0.7 * len(normal)
+    assert len(speaker.synthesise(Say(text="hello there", pause=0.5))) >= len(normal) + 0.5 * 22050 - 1
+
+
+def test_an_unknown_voice_is_one_sentence():
+    with pytest.raises(SpeechError, match="espeak-ng has no voice 'martian'"):
+        Speaker(voice="martian", output="none")
+    speaker = Speaker(output="none", sync=True)
+    with pytest.raises(SpeechError, match="no voice 'xx-nowhere'"):
+        speaker.synthesise(Say(text="hi", voice="xx-nowhere"))
+
+
+def test_a_missing_microphone_is_one_sentence(monkeypatch):
+    import sys
+    monkeypatch.setitem(sys.modules, "sounddevice", None)     # as if it were not installed
+    with pytest.raises(SpeechError, match="the microphone needs the Python package 'sounddevice'"):
+        Microphone(lambda: 0.0).start()
+
+
+def test_frames_carry_the_clock_time():
+    frames = frames_of(np.zeros(RATE, np.int16), 2.0)
+    assert isinstance(frames[0], Frame) and frames[0].t == 2.0
+    assert len(frames) == 34 and abs(frames[-1].t - (2.0 + 33 * FRAME_S)) < 1e-9   # the last one padded
+
+
+def test_speech_audio_can_be_written(tmp_path):
+    path = write_wav(tmp_path / "x.wav", speak("hello"))
+    assert len(read_wav(path)) > RATE // 4

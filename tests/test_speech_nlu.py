@@ -1,0 +1,165 @@
+"""The speech domain file and the NLU: generation, understanding, bad input, training."""
+
+from __future__ import annotations
+
+import random
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rosa.engine.errors import ConfigError
+from rosa.plugins.speech.domain import LETTERS, load_domain
+from rosa.plugins.speech.errors import SpeechError
+from rosa.plugins.speech.nlu import train as nlu_train
+
+FIXTURES = Path(__file__).parent / "fixtures" / "speech"
+GRIPPER, USER = [0.0, 0.0, -1.0], [0.0, 0.0, 99.0]
+
+
+@pytest.fixture(scope="module")
+def domain():
+    return load_domain()
+
+
+@pytest.fixture(scope="module")
+def nlu(domain):
+    return nlu_train.load(domain)
+
+
+def cube(letter=None, color=None, position=None):
+    return {"letter": letter, "color": color, "position": position}
+
+
+def test_the_domain_lists_the_fourteen_cube_operations(domain):
+    assert len(domain.commands) == 14
+    ops = {domain.intents[n].operation for n in domain.commands}
+    assert ops == {"pick", "take", "place", "give", "pick_place", "take_place", "pick_give"}
+    for name in ("yes", "no", "stop", "cancel", "repeat", "help", "greet", "logout"):
+        assert name in domain.intents
+
+
+def test_the_domain_generates_at_least_60000_distinct_sentences(domain):
+    data = nlu_train.generate(domain)
+    commands = {" ".join(w for w, _ in s) for k, s in data if domain.intents[k].operation}
+    assert len(commands) >= 60_000
+    assert {k for k, _ in data} >= set(domain.intents) - {"unknown"}
+
+
+def test_the_shipped_model_was_trained_on_this_domain_file(domain):
+    assert nlu_train.sentence_count(nlu_train.model_file(domain)) >= 60_000
+
+
+def test_the_nlu_understands_unseen_sentences_of_its_own_domain(domain, nlu):
+    rng = random.Random(4321)                 # not a seed the model was trained with
+    names = [k for k, v in domain.intents.items() if not v.unknown]
+    wrong_intent = wrong_entities = 0
+    n = 440
+    for i in range(n):
+        name = names[i % len(names)]
+        tagged = domain.sample(name, rng, LETTERS)
+        words = [w for w, _ in tagged]
+        got = nlu(" ".join(words))
+        wrong_intent += got.name != name
+        op = domain.intents[name].operation
+        if op and got.name == name:
+            wrong_entities += got.entities != nlu.entities(words, op, [t for _, t in tagged])
+    assert wrong_intent / n <= 0.02
+    assert wrong_entities / n <= 0.02
+
+
+@pytest.mark.parametrize("text, name, entities", [
+    ("give me the white block with the letter A", "pick_give",
+     {"source": cube("A", "white"), "destination": cube(position=USER)}),
+    ("place the black cube A here", "pick_place_to_spot",
+     {"source": cube("A", "black"), "destination": cube(position="spot")}),
+    ("give me the block", "give", {"source": cube(), "destination": cube(position=USER)}),
+    ("put the black A on top of the B", "pick_place",
+     {"source": cube("A", "black"), "destination": cube("B")}),
+    ("put the black A next to the white A", "pick_place",
+     {"source": cube("A", "black"), "destination": cube(), "relation": "next_to",
+      "relative_to": {"letter": "A", "color": "white"}}),
+    ("pick up that one", "pick_spot",
+     {"source": cube(position="spot"), "destination": cube(position=GRIPPER)}),
+    ("put it down over there", "place_spot",
+     {"source": cube(position=GRIPPER), "destination": cube(position="spot")}),
+    ("take the cube from me", "take", {"source": cube(position=USER), "destination": cube(position=GRIPPER)}),
+])
+def test_the_papers_commands_become_cube_actions(nlu, text, name, entities):
+    got = nlu(text)
+    assert got.name == name
+    assert got.entities == entities
+    assert got.confidence > 0.8
+
+
+@pytest.mark.parametrize("text, name", [("yes", "yes"), ("no thanks", "no"), ("stop", "stop"),
+                                        ("never mind", "cancel"), ("say that again", "repeat"),
+                                        ("what can i say", "help"), ("hello", "greet"),
+                                        ("sign me out", "logout")])
+def test_short_answers(nlu, text, name):
+    assert nlu(text).name == name
+
+
+@pytest.mark.parametrize("text", ["", "   ", "xq zzv plorp", "the", "um uh",
+                                  "what is the weather like today"])
+def test_empty_noise_and_out_of_domain_text_is_unknown_with_low_confidence(nlu, text):
+    got = nlu(text)
+    assert got.name == "unknown"
+    assert got.confidence < 0.5
+    assert got.entities == {}
+
+
+def test_an_unknown_letter_is_kept_for_the_cube_logic_to_refuse(nlu):
+    from rosa.engine.messages import CubeMessage
+    got = nlu("put the black cube Q there")
+    assert got.name == "pick_place_to_spot"
+    assert got.entities["source"] == cube("Q", "black")
+    CubeMessage(**got.entities["source"])      # a valid message: the scene says there is no Q
+
+
+def test_a_word_that_is_no_letter_is_reported_not_invented(nlu):
+    got = nlu("put the black cube Ω there")
+    assert got.entities["source"]["letter"] is None
+    assert got.entities["unknown"] == ["Ω"]
+
+
+def test_letters_may_be_written_out_in_typed_text(nlu):
+    assert nlu("give me the black bee").entities["source"] == cube("B", "black")
+
+
+def test_a_bad_template_names_the_file_line_and_path(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = (FIXTURES / "tiny.yaml").read_text().replace('"(pick up | grab) <source:desc>"',
+                                                        '"(pick up | grab <source:desc>"')
+    bad.write_text(text)
+    with pytest.raises(ConfigError) as err:
+        load_domain(bad)
+    assert "bad.yaml:" in str(err.value) and "intents.pick.templates[0]" in str(err.value)
+    assert "missing ')'" in str(err.value)
+
+
+def test_an_unknown_rule_is_named_with_a_suggestion(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((FIXTURES / "tiny.yaml").read_text().replace("<source:desc>\"]", "<source:dsc>\"]", 1))
+    with pytest.raises(ConfigError, match=r"unknown rule <dsc> \(did you mean 'desc'\?\)"):
+        load_domain(bad)
+
+
+def test_a_stale_model_says_how_to_retrain(tmp_path):
+    copy = tmp_path / "cubes.yaml"
+    copy.write_text(load_domain().file.read_text() + "\n# edited\n")
+    shutil.copy(nlu_train.model_file(load_domain()), tmp_path / "cubes.nlu.npz")
+    with pytest.raises(SpeechError, match="trained on another version.*rosa-engine speech train"):
+        nlu_train.load(load_domain(copy))
+
+
+def test_training_is_reproducible_and_the_model_works(tmp_path):
+    tiny = load_domain(FIXTURES / "tiny.yaml")
+    a = nlu_train.train(tiny, tmp_path / "a.npz", n=1500, progress=False)
+    b = nlu_train.train(tiny, tmp_path / "b.npz", n=1500, progress=False)
+    with np.load(a) as za, np.load(b) as zb:
+        assert all(np.array_equal(za[k], zb[k]) for k in za.files)
+    model = nlu_train.load(tiny, a)
+    got = model("move the white B there")
+    assert got.name == "pick_place_to_spot" and got.entities["source"] == cube("B", "white")
+    assert model("yeah").name == "yes"
