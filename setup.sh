@@ -6,8 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 # Debian packages: EGL and Mesa for MuJoCo's offscreen rendering without a display, and
-# espeak-ng for speech output (and for the speech benchmark's test audio).
-debs=(libegl1 libgl1-mesa-dri libegl-mesa0 espeak-ng)
+# espeak-ng for speech output (and for the speech benchmark's test audio), PortAudio for
+# the microphone.
+debs=(libegl1 libgl1-mesa-dri libegl-mesa0 espeak-ng libportaudio2)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,7 +11,6 @@ pytest.importorskip("mujoco")
 pytest.importorskip("pocketsphinx")
 
 from helpers import REPO  # noqa: E402
-
 from rosa.engine.cli import main  # noqa: E402
 
 HERE = REPO / "tests" / "fixtures" / "speech"
