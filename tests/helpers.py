@@ -34,3 +34,18 @@ def step(engine: Engine, clock: SimClock, seconds: float) -> None:
     for _ in range(n):
         clock.advance(engine.period)
         engine.tick()
+
+
+def skip_without_speech() -> None:
+    """Skip the calling test module when espeak-ng or the speech extra is missing."""
+    import importlib.util
+    import shutil
+
+    import pytest
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)", allow_module_level=True)
+    for package in ("pocketsphinx", "webrtcvad"):
+        if importlib.util.find_spec(package) is None:
+            pytest.skip(f"{package} is not installed (pip install 'rosa-engine[speech]')",
+                        allow_module_level=True)

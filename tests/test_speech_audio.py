@@ -3,18 +3,13 @@
 from __future__ import annotations
 
 import importlib.util
-import shutil
 import wave
 
 import numpy as np
 import pytest
+from helpers import skip_without_speech
 
-if shutil.which("espeak-ng") is None:
-    pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)", allow_module_level=True)
-for _package in ("pocketsphinx", "webrtcvad"):
-    if importlib.util.find_spec(_package) is None:
-        pytest.skip(f"{_package} is not installed (pip install 'rosa-engine[speech]')",
-                    allow_module_level=True)
+skip_without_speech()
 
 from rosa.engine.messages import Say  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402

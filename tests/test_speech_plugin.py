@@ -2,19 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import shutil
 from pathlib import Path
 
 import pytest
+from helpers import skip_without_speech
 
-if shutil.which("espeak-ng") is None:
-    pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)", allow_module_level=True)
-for _package in ("pocketsphinx", "webrtcvad"):
-    if importlib.util.find_spec(_package) is None:
-        pytest.skip(f"{_package} is not installed (pip install 'rosa-engine[speech]')",
-                    allow_module_level=True)
+skip_without_speech()
 
 from helpers import REPO, engine_for, step, write  # noqa: E402
 from rosa.engine.errors import ConfigError  # noqa: E402
