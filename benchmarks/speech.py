@@ -10,6 +10,10 @@ alarms.  Every set goes through the same pipeline the plugin runs (VAD, wake wor
 frame by frame; the baseline decodes the same commands with pocketsphinx's general English
 model (no domain knowledge) and the same NLU.
 
+Voice adaptation (``rosa-engine speech enrol``): each voice first reads 40 other commands, as a
+person would at WS2's registration, in the same noise; the rows "adapted" decode the test set
+with that voice's MLLR transform, switched at each command as at a sign-in.
+
 Figures: WER (jiwer); intent error = commands whose intent name is wrong; entity error =
 (substituted + deleted + inserted entity values) / reference entity values, the WER formula
 (7.4, eq. 1) over the CubeAction fields; wake words missed; false alarms per hour; latency from
@@ -34,14 +38,17 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import command, machine, progress, revision  # noqa: E402
+from rosa.plugins.speech.adapt import Enrolment, prompts  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
+from rosa.plugins.speech.denoise import suppress  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
 from rosa.plugins.speech.nlu.features import tokens  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end  # noqa: E402
 from rosa.plugins.speech.tts import MicGate  # noqa: E402
+from rosa.plugins.speech.vocab import build  # noqa: E402
 
 VOICES = ["en-us", "en-us+f3", "en-us+m3", "en-us-nyc", "en-gb", "en-gb-x-rp", "en-029", "en-us+f4"]
 RATES = [140, 175, 210]
@@ -194,8 +201,33 @@ def audio(text: str, voice: str, rate: int, cache: Path) -> np.ndarray:
 
 
 # -- running the pipeline -------------------------------------------------------------
+ENROL = 40                                     # sentences each voice reads to adapt to it
+
+
+def enrol_texts(exclude: set[str]) -> list[str]:
+    """Sentences for enrolment, none of them in the test sets."""
+    out = [t for t in prompts(load_domain(), 3 * ENROL, letters=LETTERS) if t not in exclude]
+    return out[:ENROL]
+
+
+def enrol(voice: str, texts: list[str], snr: float | None, cache: Path) -> str:
+    """This voice's transform, from ``texts`` read at the three rates in the test's noise."""
+    path = cache / "voices" / f"{voice}-{snr}.mllr"     # made anew each run
+    c = merged({})
+    e = Enrolment(build(load_domain(), LETTERS, c["wake"]["phrase"], cache / "vocab"))
+    for j, text in enumerate(texts):
+        clip = np.concatenate([silence(0.5), audio(text, voice, RATES[j % len(RATES)], cache), silence(0.5)])
+        e.add(suppress(mix(clip, snr, seed=1000 + j), c["stt"]["denoise"]), text)
+    return str(e.transform().write(path))
+
+
+def _enrol_task(args: tuple) -> tuple[str, str]:
+    voice, texts, snr, cache = args
+    return voice, enrol(voice, texts, snr, Path(cache))
+
+
 def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | None, cache: Path,
-               wake_only: bool = False) -> dict[str, Any]:
+               wake_only: bool = False, voices: dict[str, str] | None = None) -> dict[str, Any]:
     """Play items one after another through one pipeline; collect what it published."""
     domain = load_domain()
     nlu = nlu_train.load(domain)
@@ -208,6 +240,8 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
     audio_s = 0.0
     results = []
     for i, it in enumerate(items):
+        if voices:
+            pipe.use_voice(Path(voices[it["voice"]]))
         x = audio(it["text"], it["voice"], it["rate"], cache)
         if wake_only:
             x = np.concatenate([audio("hey rosa", it["voice"], it["rate"], cache)])
@@ -243,8 +277,8 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
 
 
 def _task(args: tuple) -> tuple[str, dict[str, Any]]:
-    key, items, cfg, snr, cache, wake_only = args
-    return key, run_stream(items, cfg, snr, Path(cache), wake_only)
+    key, items, cfg, snr, cache, wake_only, voices = args
+    return key, run_stream(items, cfg, snr, Path(cache), wake_only, voices)
 
 
 # -- figures --------------------------------------------------------------------------
@@ -299,7 +333,22 @@ def main(argv: list[str] | None = None) -> int:
            "entities": {}} for i, s in enumerate(false_alarm_text(fa_minutes))]
     listen = {"wake": {"required": False}, "tts": {"enabled": False}}
     general = {**listen, "stt": {"model": "general", "nbest": 0}}   # no domain knowledge at all
+    for it in items + para + fa:                 # synthesise once, before the workers read
+        audio(it["text"], it["voice"], it["rate"], cache)
+        audio("hey rosa", it["voice"], it["rate"], cache)
+    texts = enrol_texts({it["text"] for it in items + para})
+    for j, text in enumerate(texts):
+        for voice in VOICES:
+            audio(text, voice, RATES[j % len(RATES)], cache)
+    adapted_in = {"10 dB": 10.0} if args.quick else {"clean": None, "10 dB": 10.0}
+    with ProcessPoolExecutor(args.workers) as pool:
+        voice_files = {cond: dict(pool.map(_enrol_task, [(v, texts, snr, str(cache)) for v in VOICES]))
+                       for cond, snr in adapted_in.items()}
+    progress(f"  enrolment of {len(VOICES)} voices: done ({time.time() - t0:.0f} s)")
     tasks = []
+    for cond, snr in adapted_in.items():
+        tasks.append((f"adapted {cond}", items, listen, snr, str(cache), False, voice_files[cond]))
+        tasks.append((f"para adapted {cond}", para, listen, snr, str(cache), False, voice_files[cond]))
     for cond, snr in CONDITIONS.items():
         tasks.append((f"ours {cond}", items, listen, snr, str(cache), False))
         tasks.append((f"wake grammar {cond}", items, {}, snr, str(cache), True))
@@ -317,11 +366,9 @@ def main(argv: list[str] | None = None) -> int:
     half = len(fa) // 2
     tasks.append(("fa 1", fa[:half], {}, None, str(cache), False))
     tasks.append(("fa 2", fa[half:], {}, 20.0, str(cache), False))
-    for it in items + para + fa:                 # synthesise once, before the workers read
-        audio(it["text"], it["voice"], it["rate"], cache)
-        audio("hey rosa", it["voice"], it["rate"], cache)
-    chunks = [(f"{key}#{k:03d}", part, cfg, snr, cache_dir, wake_only)
-              for key, its, cfg, snr, cache_dir, wake_only in tasks
+    tasks = [t if len(t) == 7 else (*t, None) for t in tasks]
+    chunks = [(f"{key}#{k:03d}", part, cfg, snr, cache_dir, wake_only, vf)
+              for key, its, cfg, snr, cache_dir, wake_only, vf in tasks
               for k, part in enumerate(its[i:i + CHUNK] for i in range(0, len(its), CHUNK))]
     chunks.sort(key=lambda c: -sum(len(it["text"]) for it in c[1]) * (4 if "general" in c[0] else 1))
     parts: dict[str, dict[str, Any]] = {}
@@ -345,6 +392,10 @@ def main(argv: list[str] | None = None) -> int:
         f["wake missed"] = float(np.mean([r["wake"] == 0 for r in wake]))
         f["paraphrase intent error"] = p["intent error"]
         rows.append((f"ours, {cond}", f))
+    for cond in adapted_in:
+        f = figures(items, runs[f"adapted {cond}"])
+        f["paraphrase intent error"] = figures(para, runs[f"para adapted {cond}"])["intent error"]
+        rows.append((f"ours, adapted to each voice, {cond}", f))
     if "webrtc 10 dB" in runs:
         rows.append(("ours with WebRTC VAD (the paper's), 10 dB", figures(items, runs["webrtc 10 dB"])))
     for cond in ("clean", "10 dB"):
@@ -386,6 +437,12 @@ def main(argv: list[str] | None = None) -> int:
              f"{ms(np.percentile(quick, 50))}, p95 {ms(np.percentile(quick, 95))}",
              "WER by voice, clean: "
              + ", ".join(f"{v} {pct(w)}" for v, w in by_voice(items, runs["ours clean"])),
+             "WER by voice, 10 dB, unadapted → adapted: "
+             + ", ".join(f"{v} {pct(a)} → {pct(b)}" for (v, a), (_, b) in
+                         zip(by_voice(items, runs["ours 10 dB"]), by_voice(items, runs["adapted 10 dB"]))),
+             f"adaptation: each voice read {len(texts)} other commands (none in the test sets) at the "
+             f"three rates, in the noise of the row; {sum(len(t.split()) for t in texts)} words, "
+             f"about 75 s of speech",
              "intent error counts a right operation with a wrong pointing variant (pick vs pick_spot) as "
              "wrong; operation error does not",
              f"wall time {time.time() - t0:.0f} s with {args.workers} workers"]

@@ -3,8 +3,10 @@
     rosa-engine speech train [DOMAIN.yaml] [--sentences FILE]
     rosa-engine speech check [DOMAIN.yaml] [--wake "hey rosa"]
     rosa-engine speech understand "put the black A on the white B"
-    rosa-engine speech transcribe FILE.wav [--no-wake]
+    rosa-engine speech transcribe FILE.wav [--no-wake] [--user ID]
     rosa-engine speech say "Hello Alice" [--voice en-gb] [--wav out.wav]
+    rosa-engine speech prompts [N] [--seed S]
+    rosa-engine speech enrol USER_ID FOLDER [--voices DIR]
 """
 
 from __future__ import annotations
@@ -33,14 +35,28 @@ def main(argv: list[str]) -> int:
     r = sub.add_parser("transcribe", help="run a WAV file through the whole pipeline")
     r.add_argument("wav")
     r.add_argument("--no-wake", action="store_true", help="do not wait for the wake word")
+    r.add_argument("--user", type=int, help="recognise with this user's voice adaptation")
+    r.add_argument("--voices", help="where voice adaptations are kept (as for enrol)")
     s = sub.add_parser("say", help="speak a text with espeak-ng")
     s.add_argument("text")
     s.add_argument("--voice", default="en-us")
     s.add_argument("--wav", help="write 16 kHz audio to this file instead of playing it")
+    p = sub.add_parser("prompts", help="sentences for a person to read out for enrolment")
+    p.add_argument("n", nargs="?", type=int, default=40)
+    p.add_argument("--seed", type=int, default=7)
+    e = sub.add_parser("enrol", help="adapt the recogniser to a person's voice from WAV files "
+                                     "they read out (each NAME.wav with NAME.txt beside it)")
+    e.add_argument("user", type=int, help="the person's user id (rosa-engine users list)")
+    e.add_argument("folder")
+    e.add_argument("--voices", help="where voice adaptations are kept; default: "
+                                    "$XDG_DATA_HOME/rosa/voices")
+    e.add_argument("--denoise", type=float, default=None,
+                   help="noise suppression as in the workstation's stt.denoise (default 2.5)")
     args = ap.parse_args(argv)
     try:
         return {"train": _train, "check": _check, "understand": _understand,
-                "transcribe": _transcribe, "say": _say}[args.command](args)
+                "transcribe": _transcribe, "say": _say, "prompts": _prompts,
+                "enrol": _enrol}[args.command](args)
     except RosaError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -88,6 +104,14 @@ def _transcribe(args: argparse.Namespace) -> int:
         print(f"{topic}: {json.dumps(m.to_dict())}")
 
     pipe = assemble(c, load(load_domain()), LETTERS, MicGate(), show)
+    if args.user is not None:
+        from .errors import SpeechError
+        from .voices import default_folder, voice_file
+        path = voice_file(Path(args.voices) if args.voices else default_folder(), args.user)
+        if not path.is_file():
+            raise SpeechError(f"user {args.user} has no voice adaptation at {path}: "
+                              "rosa-engine speech enrol")
+        pipe.use_voice(path)
     for f in frames_of(samples, 0.0):
         pipe.process([f])
         pipe.tick(f.t + FRAME_S)
@@ -103,4 +127,43 @@ def _say(args: argparse.Namespace) -> int:
         write_wav(args.wav, speak(args.text, args.voice))
         return 0
     Speaker(args.voice, sync=True).say(Say(text=args.text), 0.0)
+    return 0
+
+
+def _prompts(args: argparse.Namespace) -> int:
+    from .adapt import prompts
+    for line in prompts(load_domain(), args.n, args.seed):
+        print(line)
+    return 0
+
+
+def _enrol(args: argparse.Namespace) -> int:
+    from .adapt import Enrolment
+    from .audio import read_wav
+    from .config import DEFAULTS
+    from .denoise import suppress
+    from .errors import SpeechError
+    from .vocab import build
+    from .voices import default_folder, voice_file
+    folder = Path(args.folder)
+    wavs = sorted(folder.glob("*.wav")) if folder.is_dir() else []
+    if not wavs:
+        raise SpeechError(f"{folder}: no .wav files to enrol from")
+    denoise = DEFAULTS["stt"]["denoise"] if args.denoise is None else args.denoise
+    enrolment = Enrolment(build(load_domain(), LETTERS, DEFAULTS["wake"]["phrase"]))
+    for wav in wavs:
+        txt = wav.with_suffix(".txt")
+        if not txt.is_file():
+            raise SpeechError(f"{wav}: no {txt.name} beside it with the words read")
+        text = " ".join(txt.read_text(encoding="utf-8").split())
+        try:
+            ok = enrolment.add(suppress(read_wav(wav), denoise), text)
+        except SpeechError as exc:
+            raise SpeechError(f"{txt}: {exc}") from None
+        if not ok:
+            print(f"{wav.name}: the words could not be found in the audio; left out", file=sys.stderr)
+    transform = enrolment.transform()
+    out = transform.write(voice_file(Path(args.voices) if args.voices else default_folder(), args.user))
+    print(f"user {args.user}: adapted from {transform.sentences} sentences "
+          f"({transform.frames / 100:.0f} s of speech), written to {out}")
     return 0

@@ -40,6 +40,9 @@ SCHEMA: dict[str, Any] = {
                                    "cubes in the scene, else A-Z"},
         "cache": {"type": "string", "description": "folder for the generated dictionary, "
                                                    "grammar and language model"},
+        "voices": {"type": "string", "minLength": 1,
+                   "description": "folder of each user's voice adaptation (rosa-engine speech "
+                                  "enrol); default: $XDG_DATA_HOME/rosa/voices"},
         "wake": {"type": "object", "additionalProperties": False, "properties": {
             "phrase": {"type": "string", "minLength": 1},
             "detector": {"enum": ["grammar", "keyphrase"]},

@@ -49,3 +49,13 @@ class Denoiser:
         if ready is None:
             return None
         return Frame(ready.t, np.clip(np.round(samples), -32768, 32767).astype(np.int16))
+
+
+def suppress(samples: np.ndarray, strength: float) -> np.ndarray:
+    """A whole clip through a fresh :class:`Denoiser` (what the recogniser would hear)."""
+    if not strength:
+        return samples
+    d = Denoiser(strength)
+    out = [d(Frame(k / 16000, samples[k:k + FRAME])) for k in range(0, len(samples) - FRAME + 1, FRAME)]
+    kept = [f.samples for f in out if f is not None]
+    return np.concatenate(kept) if kept else samples[:0]

@@ -56,6 +56,8 @@ class SpeechPipeline:
         self.speech_start = 0.0
         self.denoise: Any = None
         self.final_words = understand.domain.final_words()
+        self.voice: Any = None                  # the speaker adaptation asked for
+        self.voice_pending = False
 
     @property
     def listening(self) -> bool:
@@ -72,7 +74,20 @@ class SpeechPipeline:
     def sleep(self) -> None:
         self.listen_until = None
 
+    def use_voice(self, transform: Any) -> None:
+        """Recognise with this speaker adaptation (a path, or None), from the next segment on:
+        a segment under way is finished with the one it began with."""
+        if transform != self.voice:
+            self.voice, self.voice_pending = transform, True
+        self._switch_voice()
+
+    def _switch_voice(self) -> None:
+        if self.voice_pending and not self.in_segment:
+            self.voice_pending = False
+            self.stt.use_voice(self.voice)
+
     def tick(self, now: float) -> None:
+        self._switch_voice()
         if self.listen_until is not None and not self.in_segment and now > self.listen_until:
             self.listen_until = None
 

@@ -12,6 +12,7 @@ Config (every key optional; defaults in :mod:`.config`)::
           vad: {engine: silero, hangover: 0.1, silence: 0.5, max_length: 10}
           stt: {model: domain}          # domain | grammar | general
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
+          voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)
 
 On a simulated clock (scenarios, tests) the audio is processed in ``rosa_tick``, frame by frame
 as the clock passes, so every run is the same; on the wall clock a worker thread does it and
@@ -23,6 +24,10 @@ speaks every ``say``.  Scenarios inject audio on ``audio_file`` (AudioFile) and 
 without the wake word (after a question), ``speech_sleep`` closes it.  The blackboard key
 ``speech_state`` is asleep, listening or speaking.  An Intent's confidence is the NLU's,
 scaled by the recogniser's word confidence (``nlu * (0.5 + 0.5 * stt)``).
+
+The plugin follows the blackboard key ``user_profile`` (the users plugin fills it at sign-in):
+while a person is signed in whose voice adaptation is in ``voices`` (``rosa-engine speech
+enrol``, :mod:`.adapt`), their speech is recognised with it.
 """
 
 from __future__ import annotations
@@ -44,6 +49,7 @@ from .messages import AudioFile, SpeechText
 from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
+from .voices import default_folder, voice_file
 
 
 class SpeechPlugin:
@@ -62,6 +68,8 @@ class SpeechPlugin:
         self.lock = threading.Lock()
         self.worker: threading.Thread | None = None
         self.stopping = threading.Event()
+        self.voices = default_folder()
+        self.user: Any = None             # whose voice the recogniser is set for
 
     # -- declaration --------------------------------------------------------------------
     @hookimpl
@@ -78,6 +86,8 @@ class SpeechPlugin:
             raise SpeechError(f"config.domain: {exc}") from None
         model = context.path(config["nlu_model"]) if "nlu_model" in config else None
         self.nlu = nlu_train.load(self.domain, model, **self.c["nlu"])
+        if "voices" in config:
+            self.voices = context.path(config["voices"])
 
     @hookimpl
     def rosa_cli_commands(self) -> dict[str, Any]:
@@ -188,12 +198,35 @@ class SpeechPlugin:
     def rosa_tick(self, now: float) -> None:
         if self.pipeline is None:
             return
+        self._follow_user()
         if self.worker is None:
             self._hear(now)
         state = "speaking" if self.gate.is_closed(now) else self.pipeline.state
         if state != self.state:
             self.state = state
             self.context.blackboard.set("speech_state", state)
+
+    def _follow_user(self) -> None:
+        """Recognise the signed-in person with their voice adaptation, if they have one."""
+        profile = self.context.blackboard.get("user_profile")
+        user = profile.get("id") if isinstance(profile, dict) else None
+        if user == self.user:
+            return
+        self.user = user
+        path = voice_file(self.voices, user) if user is not None else None
+        if path is not None and not path.is_file():
+            path = None
+        if path is not None:
+            from .adapt import Transform
+            try:
+                Transform.read(path)
+            except SpeechError as exc:
+                self.context.log(f"{exc}; recognising without it")
+                path = None
+        with self.lock:
+            self.pipeline.use_voice(path)
+        if path is not None:
+            self.context.log(f"speech: recognising user {user} with their voice adaptation")
 
     @hookimpl
     def rosa_stop(self) -> None:

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import Protocol
+from pathlib import Path
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -43,6 +44,8 @@ class Recognizer(Protocol):
     def peek(self) -> Transcript:
         """The full decode of the audio so far; feeding more audio goes on from there."""
     def finish(self) -> Transcript: ...
+    def use_voice(self, transform: Path | None) -> None:
+        """Decode from the next segment on with this speaker adaptation (None: without)."""
 
 
 class PocketsphinxRecognizer:
@@ -51,7 +54,7 @@ class PocketsphinxRecognizer:
     def __init__(self, vocab: Vocabulary | None, model: str = "domain", dither: float = 100.0,
                  options: dict[str, object] | None = None, nbest: int = 20) -> None:
         try:
-            from pocketsphinx import Decoder
+            import pocketsphinx  # noqa: F401
         except ImportError:
             raise SpeechError("speech-to-text needs the package pocketsphinx: "
                               "pip install 'rosa-engine[speech]'") from None
@@ -74,16 +77,39 @@ class PocketsphinxRecognizer:
         self.nbest = nbest
         self.segments = 0
         config |= options
-        try:
-            self.decoder = Decoder(**config)
-        except Exception as exc:
-            raise SpeechError(f"pocketsphinx could not load the {model} model: {exc}") from None
         self.model = model
+        self.config = config
+        self.decoder = self._decoder(config)
+        self.voice: Path | None = None
         self.dither = dither
         self.audio: list[bytes] = []
         self.rng = np.random.default_rng(0)
         self.active = False
         self.peeked: Transcript | None = None
+
+    def _decoder(self, config: dict[str, object]) -> Any:
+        from pocketsphinx import Decoder
+        try:
+            return Decoder(**config)
+        except Exception as exc:
+            raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
+
+    def use_voice(self, transform: Path | None) -> None:
+        """Decode with a speaker's MLLR transform (:mod:`.adapt`), or with none, from the next
+        segment on; the cepstral mean learnt so far (the microphone's) carries over."""
+        if transform == self.voice:
+            return
+        config = dict(self.config)
+        if transform is not None:
+            if not Path(transform).is_file():
+                raise SpeechError(f"no voice transform at {transform}")
+            config["mllr"] = str(transform)
+        decoder = self._decoder(config)
+        if self.segments:
+            decoder.set_cmn(self.decoder.get_cmn())
+        self.decoder, self.voice = decoder, transform
+        self.active = False
+        self.peeked = None
 
     def start(self) -> None:
         self.rng = np.random.default_rng(0)     # the same audio gives the same text

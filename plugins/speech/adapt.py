@@ -1,0 +1,354 @@
+"""Speaker adaptation: an MLLR transform of the recogniser's acoustic model, made from
+sentences a person read out (at WS2's registration, or with ``rosa-engine speech enrol``).
+
+The en-us model in the ``pocketsphinx`` wheel is a phonetically tied model: 42 codebooks, one
+per base phone, of 128 Gaussians in three 13-value streams (cepstra, deltas, double deltas),
+and mixture weights for each of its 5126 tied states.  One linear transform per stream moves
+every Gaussian's mean (``mean' = A mean + b``) towards this person's voice and microphone:
+
+1. pocketsphinx aligns the known words to the audio (word boundaries and the pronunciation
+   used) and logs the cepstra it computed, so that the statistics come from the recogniser's
+   own front end;
+2. within each word a Viterbi pass assigns each frame to one of its phones' three states;
+3. the Gaussians of that state's codebook share the frame by their posteriors, and each row of
+   ``[A b]`` is the solution of a 14 x 14 system (maximum likelihood linear regression with
+   diagonal covariances, Leggetter and Woodland 1995).
+
+A second pass aligns the states again with the first transform's means.  pocketsphinx applies
+the written file through its ``mllr`` option; :class:`.stt.PocketsphinxRecognizer` loads it
+with :meth:`use_voice`.
+"""
+
+from __future__ import annotations
+
+import struct
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .domain import LETTERS, Domain
+from .errors import SpeechError
+from .vocab import Vocabulary, model_path
+
+STREAMS = 3
+DIM = 13
+MIN_FRAMES = 1000               # 10 s of speech: less gives a transform worse than none
+_SKIP = {"SIL", "+NSN+", "+SPN+"}
+
+
+@dataclass(frozen=True)
+class Transform:
+    """One MLLR mean transform per feature stream."""
+
+    A: np.ndarray               # (STREAMS, DIM, DIM)
+    b: np.ndarray               # (STREAMS, DIM)
+    frames: int                 # speech frames it was estimated from
+    sentences: int
+
+    def write(self, path: str | Path) -> Path:
+        """pocketsphinx's text format: classes, streams, then per stream A, b and the variance
+        scale (1: variances are kept)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        lines = ["1", str(STREAMS)]
+        for f in range(STREAMS):
+            lines.append(str(DIM))
+            lines += [" ".join(f"{v:.7g}" for v in row) for row in self.A[f]]
+            lines.append(" ".join(f"{v:.7g}" for v in self.b[f]))
+            lines.append(" ".join(["1.0"] * DIM))
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text("\n".join(lines) + "\n", encoding="ascii")
+        tmp.replace(path)
+        return path
+
+    @classmethod
+    def read(cls, path: str | Path) -> Transform:
+        """A file :meth:`write` wrote, or a SpeechError naming the file and line."""
+        path = Path(path)
+        try:
+            lines = path.read_text(encoding="ascii").splitlines()
+        except (OSError, UnicodeError) as exc:
+            raise SpeechError(f"{path}: cannot read the voice transform: {exc}") from None
+        expect = 2 + STREAMS * (DIM + 3)
+        try:
+            if len(lines) != expect or lines[:2] != ["1", str(STREAMS)]:
+                raise ValueError(f"expected {expect} lines starting 1, {STREAMS}")
+            A, b = np.zeros((STREAMS, DIM, DIM)), np.zeros((STREAMS, DIM))
+            for f in range(STREAMS):
+                top = 2 + f * (DIM + 3)
+                if lines[top].strip() != str(DIM):
+                    raise ValueError(f"line {top + 1}: expected {DIM}")
+                for i in range(DIM + 2):
+                    row = [float(v) for v in lines[top + 1 + i].split()]
+                    if len(row) != DIM or not np.all(np.isfinite(row)):
+                        raise ValueError(f"line {top + 2 + i}: expected {DIM} numbers")
+                    if i < DIM:
+                        A[f, i] = row
+                    elif i == DIM:
+                        b[f] = row
+        except ValueError as exc:
+            raise SpeechError(f"{path}: not a voice transform: {exc}") from None
+        return cls(A, b, 0, 0)
+
+
+def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
+    """``n`` commands of the domain, every intent in turn, for a person to read out; letters
+    are capitals (the letter names, not the article)."""
+    import random
+    rng = random.Random(seed)
+    names = [k for k, v in domain.intents.items() if not v.unknown]
+    return [" ".join(w for w, _ in domain.sample(names[i % len(names)], rng, letters))
+            for i in range(n)]
+
+
+# -- the acoustic model's files -----------------------------------------------------------
+def _s3(path: Path) -> np.ndarray:
+    """A Sphinx-3 Gaussian parameter file (means or variances) as (codebook, density, 39)."""
+    data = path.read_bytes()
+    end = data.index(b"endhdr\n") + 7
+    order = "<" if struct.unpack("<I", data[end:end + 4])[0] == 0x11223344 else ">"
+    p = end + 4
+    n_cb, n_feat, n_den = struct.unpack(order + "3i", data[p:p + 12])
+    veclen = struct.unpack(order + f"{n_feat}i", data[p + 12:p + 12 + 4 * n_feat])
+    p += 12 + 4 * n_feat + 4
+    if n_feat != STREAMS or set(veclen) != {DIM}:
+        raise SpeechError(f"{path}: expected {STREAMS} streams of {DIM}, found {veclen}")
+    flat = np.frombuffer(data[p:p + 4 * n_cb * n_den * STREAMS * DIM], order + "f4")
+    # stored codebook by codebook, stream by stream, density by density
+    return flat.reshape(n_cb, STREAMS, n_den, DIM).transpose(0, 2, 1, 3).reshape(n_cb, n_den, -1) \
+        .astype(np.float64)
+
+
+def _sendump(path: Path, n_den: int) -> np.ndarray:
+    """The mixture weights as natural-log values, (stream, density, senone)."""
+    data = path.read_bytes()
+    p = 0
+    while True:                                # header strings, until one of length 0
+        n = struct.unpack("<i", data[p:p + 4])[0]
+        p += 4 + n
+        if n == 0:
+            break
+    rows, senones = struct.unpack("<2i", data[p:p + 8])
+    if rows != n_den:
+        raise SpeechError(f"{path}: {rows} mixture weights a state, the means have {n_den}")
+    w = np.frombuffer(data[p + 8:p + 8 + STREAMS * rows * senones], np.uint8)
+    # each value is -log(p) in units of 1024 log-base-1.0001 steps
+    return -1024 * np.log(1.0001) * w.reshape(STREAMS, rows, senones).astype(np.float64)
+
+
+def _ciphones(path: Path) -> list[str]:
+    """The base phones of a binary model definition, in codebook order."""
+    data = path.read_bytes()
+    if data[:4] != b"BMDF":
+        raise SpeechError(f"{path}: not a binary model definition")
+    skip = struct.unpack("<i", data[8:12])[0]
+    p = 12 + skip
+    n_ci = struct.unpack("<i", data[p:p + 4])[0]
+    p += 40                                    # ten counts, then the names
+    names = data[p:].split(b"\0", n_ci)[:n_ci]
+    return [n.decode() for n in names]
+
+
+class AcousticModel:
+    """The parts of the bundled en-us model adaptation needs."""
+
+    def __init__(self, folder: Path | None = None) -> None:
+        folder = folder or model_path("en-us/en-us")
+        self.means = _s3(folder / "means")
+        self.var = np.maximum(_s3(folder / "variances"), 1e-4)     # pocketsphinx's varfloor
+        self.logw = _sendump(folder / "sendump", self.means.shape[1])
+        self.phones = {p: i for i, p in enumerate(_ciphones(folder / "mdef"))}
+        if len(self.phones) != len(self.means):
+            raise SpeechError(f"{folder}: {len(self.phones)} phones but {len(self.means)} codebooks")
+
+    def gaussians(self, feats: np.ndarray, means: np.ndarray) -> np.ndarray:
+        """Log density of every frame under every Gaussian: (stream, frame, codebook, density)."""
+        out = []
+        for f in range(STREAMS):
+            s = slice(DIM * f, DIM * f + DIM)
+            x, mu, iv = feats[:, s], means[:, :, s], 1.0 / self.var[:, :, s]
+            quad = (x ** 2) @ iv.reshape(-1, DIM).T - 2 * x @ (mu * iv).reshape(-1, DIM).T \
+                + (mu ** 2 * iv).sum(-1).reshape(-1)
+            const = -0.5 * np.log(self.var[:, :, s]).sum(-1).reshape(-1)
+            out.append((-0.5 * quad + const).reshape(len(x), *mu.shape[:2]))
+        return np.stack(out)
+
+    def state_scores(self, g: np.ndarray) -> np.ndarray:
+        """(frame, CI state): the log likelihood of each context-free state (phone ``k``'s
+        states are ``3k .. 3k+2``), from ``gaussians``' output."""
+        n_states = 3 * len(self.phones)
+        cb = np.arange(n_states) // 3
+        out = np.zeros((g.shape[1], n_states))
+        for f in range(STREAMS):
+            out += _logsumexp(g[f][:, cb, :] + self.logw[f, :, :n_states].T[None], axis=2)
+        return out
+
+
+def _logsumexp(a: np.ndarray, axis: int) -> np.ndarray:
+    m = a.max(axis=axis, keepdims=True)
+    return (m + np.log(np.exp(a - m).sum(axis=axis, keepdims=True))).squeeze(axis)
+
+
+def _viterbi(scores: np.ndarray) -> np.ndarray:
+    """Left-to-right path through ``n`` states over ``T`` frames (scores ``(T, n)``), from the
+    first state to the last; the state index of each frame."""
+    T, n = scores.shape
+    if T < n:                                  # too short to visit every state: spread evenly
+        return np.arange(T) * n // T
+    best = np.full(n, -np.inf)
+    best[0] = scores[0, 0]
+    moved = np.zeros((T, n), bool)
+    for t in range(1, T):
+        step = np.concatenate([[-np.inf], best[:-1]])
+        moved[t] = step > best
+        best = np.maximum(best, step) + scores[t]
+    path = np.empty(T, int)
+    path[-1] = n - 1
+    for t in range(T - 1, 0, -1):
+        path[t - 1] = path[t] - moved[t, path[t]]
+    return path
+
+
+def cepstra(path: Path) -> np.ndarray:
+    """A cepstra file pocketsphinx logged (``mfclogdir``): (frames, 13)."""
+    data = path.read_bytes()
+    for order in (">", "<"):
+        n = struct.unpack(order + "i", data[:4])[0]
+        if 4 + 4 * n == len(data):
+            return np.frombuffer(data[4:], order + "f4").astype(np.float64).reshape(-1, DIM)
+    raise SpeechError(f"{path}: not a cepstra file")
+
+
+def features(cep: np.ndarray) -> np.ndarray:
+    """The model's 39 features from 13 cepstra: mean-normalised cepstra, deltas over +-2
+    frames, double deltas over +-3 (pocketsphinx's ``1s_c_d_dd``)."""
+    c = cep - cep.mean(axis=0)
+    pad = np.concatenate([c[:1].repeat(3, 0), c, c[-1:].repeat(3, 0)])
+    t = np.arange(len(c)) + 3
+    d = pad[t + 2] - pad[t - 2]
+    dd = (pad[t + 3] - pad[t - 1]) - (pad[t + 1] - pad[t - 3])
+    return np.concatenate([c, d, dd], axis=1)
+
+
+@dataclass
+class _Sentence:
+    feats: np.ndarray
+    words: list[tuple[list[int], int, int]]    # phone codebooks, first frame, end frame
+
+
+class Enrolment:
+    """Collects read sentences of one person, then estimates their transform.
+
+    ``samples`` must be what the recogniser hears: 16 kHz int16 after the pipeline's noise
+    suppression (:func:`.denoise.suppress`)."""
+
+    def __init__(self, vocab: Vocabulary, model: AcousticModel | None = None,
+                 dither: float = 100.0) -> None:
+        from pocketsphinx import Decoder
+        self.model = model or AcousticModel()
+        self.dither = dither
+        self.work = tempfile.TemporaryDirectory(prefix="rosa-enrol-")
+        self.decoder = Decoder(loglevel="FATAL", hmm=str(model_path("en-us/en-us")),
+                               dict=str(vocab.dictionary), lm=str(vocab.lm), mfclogdir=self.work.name)
+        self.pron: dict[str, list[str]] = {}
+        for line in vocab.dictionary.read_text(encoding="utf-8").splitlines():
+            word, _, phones = line.partition(" ")
+            self.pron[word] = phones.split()
+        self.sentences: list[_Sentence] = []
+        self.rejected: list[str] = []
+
+    def add(self, samples: np.ndarray, text: str) -> bool:
+        """Align one read sentence; False (and noted in ``rejected``) if it cannot be."""
+        words = text.split()
+        unknown = [w for w in words if w not in self.pron]
+        if unknown:
+            raise SpeechError(f"enrolment sentence {text!r}: {', '.join(unknown)} not in the "
+                              "recogniser's dictionary")
+        rng = np.random.default_rng(0)
+        x = samples.astype(np.float32) + rng.normal(0.0, self.dither, len(samples)).astype(np.float32)
+        raw = np.clip(x, -32768, 32767).astype(np.int16).tobytes()
+        before = set(Path(self.work.name).iterdir())
+        self.decoder.set_align_text(" ".join(words))
+        self.decoder.start_utt()
+        self.decoder.process_raw(raw, full_utt=True)
+        self.decoder.end_utt()
+        logged = sorted(set(Path(self.work.name).iterdir()) - before)
+        segs = list(self.decoder.seg() or []) if self.decoder.hyp() is not None else []
+        for p in logged:
+            feats = features(cepstra(p))
+            p.unlink()
+        if not segs or not logged:
+            self.rejected.append(text)
+            return False
+        spans = []
+        for s in segs:
+            phones = self.pron.get(s.word)
+            if not phones or s.word.startswith("<"):
+                continue
+            first, end = s.start_frame, min(s.end_frame + 1, len(feats))
+            if end > first:
+                spans.append(([self.model.phones[p] for p in phones], first, end))
+        self.sentences.append(_Sentence(feats, spans))
+        return True
+
+    @property
+    def frames(self) -> int:
+        return sum(end - first for s in self.sentences for _, first, end in s.words)
+
+    def transform(self, passes: int = 2) -> Transform:
+        if self.frames < MIN_FRAMES:
+            raise SpeechError(f"too little speech to adapt to: {self.frames / 100:.1f} s in "
+                              f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
+        m = self.model
+        means = m.means
+        A = np.repeat(np.eye(DIM)[None], STREAMS, 0)
+        b = np.zeros((STREAMS, DIM))
+        for _ in range(passes):
+            occ = np.zeros((STREAMS,) + means.shape[:2])
+            sx = np.zeros((STREAMS,) + means.shape[:2] + (DIM,))
+            for s in self.sentences:
+                self._accumulate(s, means, occ, sx)
+            A, b = _solve(m, occ, sx)
+            means = np.concatenate([m.means[:, :, DIM * f:DIM * f + DIM] @ A[f].T + b[f]
+                                    for f in range(STREAMS)], axis=-1)
+        return Transform(A, b, self.frames, len(self.sentences))
+
+    def _accumulate(self, s: _Sentence, means: np.ndarray, occ: np.ndarray, sx: np.ndarray) -> None:
+        m = self.model
+        g = m.gaussians(s.feats, means)                          # (stream, T, codebook, density)
+        per_state = m.state_scores(g)
+        skip = {m.phones[p] for p in _SKIP if p in m.phones}
+        for phones, first, end in s.words:
+            states = np.array([3 * p + j for p in phones for j in range(3)])
+            path = states[_viterbi(per_state[first:end, states])]
+            keep = np.array([st // 3 not in skip for st in path])
+            if not keep.any():
+                continue
+            t, st = first + np.nonzero(keep)[0], path[keep]
+            cb = st // 3
+            for f in range(STREAMS):
+                a = g[f, t, cb, :] + m.logw[f][:, st].T          # (frames, density)
+                post = np.exp(a - _logsumexp(a, axis=1)[:, None])
+                np.add.at(occ[f], cb, post)
+                np.add.at(sx[f], cb, post[:, :, None] * s.feats[t, DIM * f:DIM * f + DIM][:, None, :])
+
+
+
+def _solve(m: AcousticModel, occ: np.ndarray, sx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    A = np.zeros((STREAMS, DIM, DIM))
+    b = np.zeros((STREAMS, DIM))
+    for f in range(STREAMS):
+        s = slice(DIM * f, DIM * f + DIM)
+        o = occ[f].reshape(-1)
+        mu = m.means[:, :, s].reshape(-1, DIM)
+        v = m.var[:, :, s].reshape(-1, DIM)
+        x = sx[f].reshape(-1, DIM)
+        xi = np.concatenate([mu, np.ones((len(mu), 1))], axis=1)
+        for i in range(DIM):
+            G = (xi * (o / v[:, i])[:, None]).T @ xi
+            k = (xi * (x[:, i] / v[:, i])[:, None]).sum(axis=0)
+            w = np.linalg.solve(G + 1e-3 * np.eye(DIM + 1), k)
+            A[f, i], b[f, i] = w[:DIM], w[DIM]
+    return A, b
