@@ -12,7 +12,7 @@ model (no domain knowledge) and the same NLU.
 
 Voice adaptation (``rosa-engine speech enrol``): each voice first reads 40 other commands, as a
 person would at WS2's registration, in the same noise; the rows "adapted" decode the test set
-with that voice's MLLR transform, switched at each command as at a sign-in.
+with that voice's adapted model, switched at each command as at a sign-in.
 
 Figures: WER (jiwer); intent error = commands whose intent name is wrong; entity error =
 (substituted + deleted + inserted entity values) / reference entity values, the WER formula
@@ -211,14 +211,14 @@ def enrol_texts(exclude: set[str]) -> list[str]:
 
 
 def enrol(voice: str, texts: list[str], snr: float | None, cache: Path) -> str:
-    """This voice's transform, from ``texts`` read at the three rates in the test's noise."""
-    path = cache / "voices" / f"{voice}-{snr}.mllr"     # made anew each run
+    """This voice's adapted means, from ``texts`` read at the three rates in the given noise."""
+    path = cache / "voices" / f"{voice}-{snr}.means"     # made anew each run
     c = merged({})
     e = Enrolment(build(load_domain(), LETTERS, c["wake"]["phrase"], cache / "vocab"))
     for j, text in enumerate(texts):
         clip = np.concatenate([silence(0.5), audio(text, voice, RATES[j % len(RATES)], cache), silence(0.5)])
         e.add(suppress(mix(clip, snr, seed=1000 + j), c["stt"]["denoise"]), text)
-    return str(e.transform().write(path))
+    return str(e.adapt().write(path))
 
 
 def _enrol_task(args: tuple) -> tuple[str, str]:

@@ -1,22 +1,25 @@
-"""Speaker adaptation: an MLLR transform of the recogniser's acoustic model, made from
-sentences a person read out (at WS2's registration, or with ``rosa-engine speech enrol``).
+"""Speaker adaptation: the recogniser's Gaussian means moved towards one person's voice, from
+sentences they read out (``rosa-engine speech enrol``, or at WS2's registration).
 
 The en-us model in the ``pocketsphinx`` wheel is a phonetically tied model: 42 codebooks, one
 per base phone, of 128 Gaussians in three 13-value streams (cepstra, deltas, double deltas),
-and mixture weights for each of its 5126 tied states.  One linear transform per stream moves
-every Gaussian's mean (``mean' = A mean + b``) towards this person's voice and microphone:
+and mixture weights for each of its 5126 tied states.  From the read sentences:
 
 1. pocketsphinx aligns the known words to the audio (word boundaries and the pronunciation
    used) and logs the cepstra it computed, so that the statistics come from the recogniser's
    own front end;
-2. within each word a Viterbi pass assigns each frame to one of its phones' three states;
-3. the Gaussians of that state's codebook share the frame by their posteriors, and each row of
-   ``[A b]`` is the solution of a 14 x 14 system (maximum likelihood linear regression with
-   diagonal covariances, Leggetter and Woodland 1995).
+2. within each word a Viterbi pass assigns each frame to one of its phones' three states, and
+   the Gaussians of that state's codebook share the frame by their posteriors;
+3. one linear transform per stream moves every mean (``mean' = A mean + b``: maximum
+   likelihood linear regression, Leggetter and Woodland 1995), estimated twice, the second
+   time aligned with the first's means;
+4. each Gaussian's mean then moves on towards the average of the frames it was given, as far
+   as its share of them warrants (maximum a posteriori, Gauvain and Lee 1994: ``(tau m +
+   sum x) / (tau + n)``), so that well-heard Gaussians fit this voice and the others keep the
+   transformed mean.
 
-A second pass aligns the states again with the first transform's means.  pocketsphinx applies
-the written file through its ``mllr`` option; :class:`.stt.PocketsphinxRecognizer` loads it
-with :meth:`use_voice`.
+The result is a means file in the model's own format (:class:`Voice`); pocketsphinx reads it
+through its ``mean`` option, and :meth:`.stt.PocketsphinxRecognizer.use_voice` loads it.
 """
 
 from __future__ import annotations
@@ -34,63 +37,49 @@ from .vocab import Vocabulary, model_path
 
 STREAMS = 3
 DIM = 13
-MIN_FRAMES = 1000               # 10 s of speech: less gives a transform worse than none
+MIN_FRAMES = 1000               # 10 s of speech: less gives a model worse than none
+TAU = 1.0                       # frames' worth of trust in the transformed mean (MAP prior)
 _SKIP = {"SIL", "+NSN+", "+SPN+"}
+_MAGIC = 0x11223344
+SHAPE = (42, 128, STREAMS * DIM)    # the bundled model's means: codebooks, densities, values
 
 
 @dataclass(frozen=True)
-class Transform:
-    """One MLLR mean transform per feature stream."""
+class Voice:
+    """One person's adapted Gaussian means, (codebook, density, 39)."""
 
-    A: np.ndarray               # (STREAMS, DIM, DIM)
-    b: np.ndarray               # (STREAMS, DIM)
-    frames: int                 # speech frames it was estimated from
-    sentences: int
+    means: np.ndarray
+    frames: int = 0             # speech frames they were estimated from
+    sentences: int = 0
 
     def write(self, path: str | Path) -> Path:
-        """pocketsphinx's text format: classes, streams, then per stream A, b and the variance
-        scale (1: variances are kept)."""
+        """A Sphinx-3 parameter file, as the model's own ``means``."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        lines = ["1", str(STREAMS)]
-        for f in range(STREAMS):
-            lines.append(str(DIM))
-            lines += [" ".join(f"{v:.7g}" for v in row) for row in self.A[f]]
-            lines.append(" ".join(f"{v:.7g}" for v in self.b[f]))
-            lines.append(" ".join(["1.0"] * DIM))
+        n_cb, n_den, _ = self.means.shape
+        body = self.means.reshape(n_cb, n_den, STREAMS, DIM).transpose(0, 2, 1, 3).astype("<f4")
+        header = (f"s3\nversion 1.0\nsentences {self.sentences}\nframes {self.frames}\n"
+                  "endhdr\n").encode("ascii")
+        counts = struct.pack("<I3i3ii", _MAGIC, n_cb, STREAMS, n_den, DIM, DIM, DIM, body.size)
         tmp = path.with_suffix(".tmp")
-        tmp.write_text("\n".join(lines) + "\n", encoding="ascii")
+        tmp.write_bytes(header + counts + body.tobytes())
         tmp.replace(path)
         return path
 
     @classmethod
-    def read(cls, path: str | Path) -> Transform:
-        """A file :meth:`write` wrote, or a SpeechError naming the file and line."""
+    def read(cls, path: str | Path, like: tuple[int, ...] = SHAPE) -> Voice:
+        """A file :meth:`write` wrote, for a model of means shaped ``like``, or a SpeechError
+        naming the file."""
         path = Path(path)
         try:
-            lines = path.read_text(encoding="ascii").splitlines()
-        except (OSError, UnicodeError) as exc:
-            raise SpeechError(f"{path}: cannot read the voice transform: {exc}") from None
-        expect = 2 + STREAMS * (DIM + 3)
-        try:
-            if len(lines) != expect or lines[:2] != ["1", str(STREAMS)]:
-                raise ValueError(f"expected {expect} lines starting 1, {STREAMS}")
-            A, b = np.zeros((STREAMS, DIM, DIM)), np.zeros((STREAMS, DIM))
-            for f in range(STREAMS):
-                top = 2 + f * (DIM + 3)
-                if lines[top].strip() != str(DIM):
-                    raise ValueError(f"line {top + 1}: expected {DIM}")
-                for i in range(DIM + 2):
-                    row = [float(v) for v in lines[top + 1 + i].split()]
-                    if len(row) != DIM or not np.all(np.isfinite(row)):
-                        raise ValueError(f"line {top + 2 + i}: expected {DIM} numbers")
-                    if i < DIM:
-                        A[f, i] = row
-                    elif i == DIM:
-                        b[f] = row
-        except ValueError as exc:
-            raise SpeechError(f"{path}: not a voice transform: {exc}") from None
-        return cls(A, b, 0, 0)
+            means, header = _s3(path)
+        except OSError as exc:
+            raise SpeechError(f"{path}: cannot read the voice: {exc}") from None
+        if means.shape != like:
+            raise SpeechError(f"{path}: a voice of shape {means.shape}, the model needs {like}")
+        if not np.all(np.isfinite(means)):
+            raise SpeechError(f"{path}: the voice holds values that are not numbers")
+        return cls(means, int(header.get("frames", 0)), int(header.get("sentences", 0)))
 
 
 def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
@@ -104,21 +93,28 @@ def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LET
 
 
 # -- the acoustic model's files -----------------------------------------------------------
-def _s3(path: Path) -> np.ndarray:
-    """A Sphinx-3 Gaussian parameter file (means or variances) as (codebook, density, 39)."""
+def _s3(path: Path) -> tuple[np.ndarray, dict[str, str]]:
+    """A Sphinx-3 Gaussian parameter file (means or variances) as (codebook, density, 39), and
+    its header; a SpeechError names the file if it is not one."""
     data = path.read_bytes()
-    end = data.index(b"endhdr\n") + 7
-    order = "<" if struct.unpack("<I", data[end:end + 4])[0] == 0x11223344 else ">"
-    p = end + 4
-    n_cb, n_feat, n_den = struct.unpack(order + "3i", data[p:p + 12])
-    veclen = struct.unpack(order + f"{n_feat}i", data[p + 12:p + 12 + 4 * n_feat])
-    p += 12 + 4 * n_feat + 4
-    if n_feat != STREAMS or set(veclen) != {DIM}:
-        raise SpeechError(f"{path}: expected {STREAMS} streams of {DIM}, found {veclen}")
-    flat = np.frombuffer(data[p:p + 4 * n_cb * n_den * STREAMS * DIM], order + "f4")
+    try:
+        end = data.index(b"endhdr\n") + 7
+        header = dict(line.split(" ", 1) for line in data[:end].decode("ascii").splitlines()[1:-1]
+                      if " " in line)
+        order = "<" if struct.unpack("<I", data[end:end + 4])[0] == _MAGIC else ">"
+        p = end + 4
+        n_cb, n_feat, n_den = struct.unpack(order + "3i", data[p:p + 12])
+        veclen = struct.unpack(order + f"{n_feat}i", data[p + 12:p + 12 + 4 * n_feat])
+        p += 12 + 4 * n_feat + 4
+        size = n_cb * n_den * n_feat * DIM
+        if n_feat != STREAMS or set(veclen) != {DIM} or len(data) < p + 4 * size:
+            raise ValueError(f"expected {STREAMS} streams of {DIM} values")
+    except (ValueError, struct.error, UnicodeError) as exc:
+        raise SpeechError(f"{path}: not a Gaussian parameter file ({exc})") from None
+    flat = np.frombuffer(data[p:p + 4 * size], order + "f4")
     # stored codebook by codebook, stream by stream, density by density
     return flat.reshape(n_cb, STREAMS, n_den, DIM).transpose(0, 2, 1, 3).reshape(n_cb, n_den, -1) \
-        .astype(np.float64)
+        .astype(np.float64), header
 
 
 def _sendump(path: Path, n_den: int) -> np.ndarray:
@@ -156,8 +152,8 @@ class AcousticModel:
 
     def __init__(self, folder: Path | None = None) -> None:
         folder = folder or model_path("en-us/en-us")
-        self.means = _s3(folder / "means")
-        self.var = np.maximum(_s3(folder / "variances"), 1e-4)     # pocketsphinx's varfloor
+        self.means = _s3(folder / "means")[0]
+        self.var = np.maximum(_s3(folder / "variances")[0], 1e-4)  # pocketsphinx's varfloor
         self.logw = _sendump(folder / "sendump", self.means.shape[1])
         self.phones = {p: i for i, p in enumerate(_ciphones(folder / "mdef"))}
         if len(self.phones) != len(self.means):
@@ -297,23 +293,31 @@ class Enrolment:
     def frames(self) -> int:
         return sum(end - first for s in self.sentences for _, first, end in s.words)
 
-    def transform(self, passes: int = 2) -> Transform:
+    def adapt(self, passes: int = 2, tau: float = TAU) -> Voice:
+        """This person's means: ``passes`` of the linear transform, then the MAP step."""
         if self.frames < MIN_FRAMES:
             raise SpeechError(f"too little speech to adapt to: {self.frames / 100:.1f} s in "
                               f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
         m = self.model
         means = m.means
-        A = np.repeat(np.eye(DIM)[None], STREAMS, 0)
-        b = np.zeros((STREAMS, DIM))
         for _ in range(passes):
-            occ = np.zeros((STREAMS,) + means.shape[:2])
-            sx = np.zeros((STREAMS,) + means.shape[:2] + (DIM,))
-            for s in self.sentences:
-                self._accumulate(s, means, occ, sx)
-            A, b = _solve(m, occ, sx)
+            A, b = _solve(m, *self._statistics(means))
             means = np.concatenate([m.means[:, :, DIM * f:DIM * f + DIM] @ A[f].T + b[f]
                                     for f in range(STREAMS)], axis=-1)
-        return Transform(A, b, self.frames, len(self.sentences))
+        occ, sx = self._statistics(means)
+        out = means.copy()
+        for f in range(STREAMS):
+            s = slice(DIM * f, DIM * f + DIM)
+            out[:, :, s] = (tau * means[:, :, s] + sx[f]) / (tau + occ[f])[..., None]
+        return Voice(out, self.frames, len(self.sentences))
+
+    def _statistics(self, means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each Gaussian's share of the frames and the sum of its frames, per stream."""
+        occ = np.zeros((STREAMS,) + means.shape[:2])
+        sx = np.zeros((STREAMS,) + means.shape[:2] + (DIM,))
+        for s in self.sentences:
+            self._accumulate(s, means, occ, sx)
+        return occ, sx
 
     def _accumulate(self, s: _Sentence, means: np.ndarray, occ: np.ndarray, sx: np.ndarray) -> None:
         m = self.model

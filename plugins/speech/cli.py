@@ -50,6 +50,9 @@ def main(argv: list[str]) -> int:
     e.add_argument("folder")
     e.add_argument("--voices", help="where voice adaptations are kept; default: "
                                     "$XDG_DATA_HOME/rosa/voices")
+    e.add_argument("--tau", type=float, default=None,
+                   help="how many frames of their own a Gaussian needs to move halfway to this "
+                        "voice (default 1; more: a more cautious adaptation)")
     e.add_argument("--denoise", type=float, default=None,
                    help="noise suppression as in the workstation's stt.denoise (default 2.5)")
     args = ap.parse_args(argv)
@@ -138,7 +141,7 @@ def _prompts(args: argparse.Namespace) -> int:
 
 
 def _enrol(args: argparse.Namespace) -> int:
-    from .adapt import Enrolment
+    from .adapt import TAU, Enrolment
     from .audio import read_wav
     from .config import DEFAULTS
     from .denoise import suppress
@@ -162,8 +165,8 @@ def _enrol(args: argparse.Namespace) -> int:
             raise SpeechError(f"{txt}: {exc}") from None
         if not ok:
             print(f"{wav.name}: the words could not be found in the audio; left out", file=sys.stderr)
-    transform = enrolment.transform()
-    out = transform.write(voice_file(Path(args.voices) if args.voices else default_folder(), args.user))
-    print(f"user {args.user}: adapted from {transform.sentences} sentences "
-          f"({transform.frames / 100:.0f} s of speech), written to {out}")
+    voice = enrolment.adapt(tau=TAU if args.tau is None else args.tau)
+    out = voice.write(voice_file(Path(args.voices) if args.voices else default_folder(), args.user))
+    print(f"user {args.user}: adapted from {voice.sentences} sentences "
+          f"({voice.frames / 100:.0f} s of speech), written to {out}")
     return 0

@@ -217,16 +217,16 @@ class SpeechPlugin:
         if path is not None and not path.is_file():
             path = None
         if path is not None:
-            from .adapt import Transform
+            from .adapt import Voice
             try:
-                Transform.read(path)
+                Voice.read(path)
             except SpeechError as exc:
                 self.context.log(f"{exc}; recognising without it")
                 path = None
         with self.lock:
             self.pipeline.use_voice(path)
         if path is not None:
-            self.context.log(f"speech: recognising user {user} with their voice adaptation")
+            self.context.log(f"speech: recognising user {user} with their adapted voice")
 
     @hookimpl
     def rosa_stop(self) -> None:

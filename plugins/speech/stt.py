@@ -44,8 +44,8 @@ class Recognizer(Protocol):
     def peek(self) -> Transcript:
         """The full decode of the audio so far; feeding more audio goes on from there."""
     def finish(self) -> Transcript: ...
-    def use_voice(self, transform: Path | None) -> None:
-        """Decode from the next segment on with this speaker adaptation (None: without)."""
+    def use_voice(self, voice: Path | None) -> None:
+        """Decode from the next segment on with this person's adapted model (None: without)."""
 
 
 class PocketsphinxRecognizer:
@@ -94,20 +94,20 @@ class PocketsphinxRecognizer:
         except Exception as exc:
             raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
 
-    def use_voice(self, transform: Path | None) -> None:
-        """Decode with a speaker's MLLR transform (:mod:`.adapt`), or with none, from the next
-        segment on; the cepstral mean learnt so far (the microphone's) carries over."""
-        if transform == self.voice:
+    def use_voice(self, voice: Path | None) -> None:
+        """Decode with a person's adapted means (:mod:`.adapt`), or the model's own, from the
+        next segment on; the cepstral mean learnt so far (the microphone's) carries over."""
+        if voice == self.voice:
             return
         config = dict(self.config)
-        if transform is not None:
-            if not Path(transform).is_file():
-                raise SpeechError(f"no voice transform at {transform}")
-            config["mllr"] = str(transform)
+        if voice is not None:
+            if not Path(voice).is_file():
+                raise SpeechError(f"no voice at {voice}")
+            config["mean"] = str(voice)
         decoder = self._decoder(config)
         if self.segments:
             decoder.set_cmn(self.decoder.get_cmn())
-        self.decoder, self.voice = decoder, transform
+        self.decoder, self.voice = decoder, voice
         self.active = False
         self.peeked = None
 

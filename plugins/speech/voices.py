@@ -1,5 +1,5 @@
-"""Where each person's voice adaptation (:mod:`.adapt`) is kept: one MLLR file per user id,
-``$XDG_DATA_HOME/rosa/voices/user-<id>.mllr`` (else ``~/.local/share/rosa/voices``), beside
+"""Where each person's voice adaptation (:mod:`.adapt`) is kept: one means file per user id,
+``$XDG_DATA_HOME/rosa/voices/user-<id>.means`` (else ``~/.local/share/rosa/voices``), beside
 the user store that WS1 and WS2 share."""
 
 from __future__ import annotations
@@ -14,4 +14,4 @@ def default_folder() -> Path:
 
 
 def voice_file(folder: Path, user_id: int) -> Path:
-    return folder / f"user-{int(user_id)}.mllr"
+    return folder / f"user-{int(user_id)}.means"
