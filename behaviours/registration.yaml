@@ -3,7 +3,8 @@ description: >
   WS2 of the RoSA paper (5.8.2): registration. A person nobody knows types their name and
   preferred hand, then looks straight at the screen, to the right and to the left while
   their face is recorded; the three recordings go into the user store that every
-  workstation shares, and the person is signed in here. A known person is simply signed in
+  workstation shares. Then they read a few commands aloud so that the robot learns their
+  voice (or skip it), and are signed in here. A known person is simply signed in
   and told where they stand.
 initial: idle
 states:
@@ -88,13 +89,60 @@ states:
       30s: look_front
     on:
       face:
-        target: signed_in
+        target: voice
         guard: "event.embedding != null and attention != null and attention.head_yaw < -20"
         actions:
           - set: {emb_left: "=event.embedding"}
           - register_user: {name: "=reg_name", hand: "=reg_hand",
                             embeddings: "=[emb_front, emb_right, emb_left]"}
-          - say: "=\"You are registered, \" + reg_name + \". Welcome!\""
+          - say: "=\"You are registered, \" + reg_name + \".\""
+
+  voice:
+    description: >
+      the person reads a few commands aloud, so that the robot learns their voice (the
+      speech plugin's enrolment); touching "skip", or reading nothing for a while, goes on
+      without it
+    initial: reading
+    enter:
+      - set: {voice_read: 0}
+      - say: "Please read the sentences on the screen aloud, so that I learn your voice."
+    on:
+      form:
+        target: signed_in
+        guard: "event.field == 'voice' and event.value == 'skip'"
+      voice_adapted:
+        - target: signed_in
+          guard: "event.error == ''"
+          actions:
+            - say: "Thank you, I know your voice now."
+        - target: signed_in
+    states:
+      reading:
+        enter:
+          - speech_read: {text: "=voice_prompt(voice_read)", seconds: 20}
+          - screen: {text: "=\"Please read aloud: \" + voice_prompt(voice_read)",
+                     icons: [microphone], user: "=reg_name"}
+        after:
+          25s: learning
+        on:
+          voice_reading:
+            - target: learning
+              guard: "event.accepted and voice_read + 1 >= voice_sentences"
+              actions:
+                - increment: voice_read
+            - target: reading
+              guard: "event.accepted"
+              actions:
+                - increment: voice_read
+            - target: reading
+              actions:
+                - say: "Sorry, once more please."
+      learning:
+        enter:
+          - speech_adapt: "=user"
+          - screen: {text: "Learning your voice ...", icons: [microphone], user: "=reg_name"}
+        after:
+          90s: signed_in
 
   signed_in:
     enter:

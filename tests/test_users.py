@@ -180,6 +180,17 @@ def test_cli_list_show_forget(store: UserStore, db: Path, capsys):
     assert f"error: {db}: there is no user named 'Alice'" in capsys.readouterr().err
 
 
+def test_forget_also_removes_the_voice_kept_beside_the_store(store: UserStore, db: Path, capsys):
+    alice, bob = register(store, "Alice", "left", seed=1), store.add_user("Bob", "right", now=5.0).id
+    voices = db.parent / "voices"
+    voices.mkdir()
+    for uid in (alice, bob):
+        (voices / f"user-{uid}.means").write_bytes(b"adapted means")
+    assert users_command(["--db", str(db), "forget", "Alice", "--yes"]) == 0
+    assert "progress entries, their voice adaptation" in capsys.readouterr().out
+    assert sorted(p.name for p in voices.iterdir()) == [f"user-{bob}.means"]
+
+
 class Terminal(io.StringIO):
     def isatty(self) -> bool:
         return True

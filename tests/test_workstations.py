@@ -21,8 +21,11 @@ EMBEDDING = tuple(float(i % 7) / 7 for i in range(128))
 
 def station(name, db):
     clock = SimClock()
-    loaded = load_workstation(REPO / f"workstations/{name}.yaml", clock,
-                              overrides={"users": {"path": str(db)}})
+    overrides = {"users": {"path": str(db)}}
+    if name == "ws2":          # no microphone or loudspeaker here
+        overrides["speech"] = {"source": "wav", "voices": str(db.parent / "voices"),
+                               "tts": {"output": "none"}}
+    loaded = load_workstation(REPO / f"workstations/{name}.yaml", clock, overrides=overrides)
     engine = Engine(loaded)
     engine.start()
     return engine, clock
@@ -64,6 +67,9 @@ def test_registered_at_ws2_known_at_ws1_each_with_its_own_session(tmp_path):
     assert ws2[0].states() == {"registration": "look_left"}
     head["yaw"] = -30.0
     run([ws2], 1.0, at_ws2)
+    assert ws2[0].states() == {"registration": "voice.reading"}   # read aloud, or skip it
+    ws2[0].runtime.bus.publish("form", FormInput(field="voice", value="skip"))
+    run([ws2], 0.5, at_ws2)
     assert ws2[0].states() == {"registration": "signed_in"}
     store = ws1[0].host.plugins["users"].store
     carol = store.by_name("Carol")

@@ -4,6 +4,8 @@ rate: 30
 plugins:
   - use: users
   - use: interaction
+  - use: speech                 # the microphone, for the voice enrolment
+    config: {source: microphone, wake: {required: false}, tts: {voice: en-us}}
 blackboard:
   user: null
   session_body: -1
@@ -13,6 +15,8 @@ blackboard:
   emb_front: null
   emb_right: null
   emb_left: null
+  voice_read: 0
+  voice_sentences: 20           # sentences read aloud for the voice adaptation
   last_attentive: null
   last_face: null
   away_limit: 3.0

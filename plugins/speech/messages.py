@@ -1,4 +1,5 @@
-"""Messages the speech plugin adds: audio and text injected by scenarios and tests."""
+"""Messages the speech plugin adds: audio and text injected by scenarios and tests, and the
+progress of a voice enrolment."""
 
 from __future__ import annotations
 
@@ -22,3 +23,25 @@ class SpeechText(Message):
 
     text: str
     confidence: float = field(default=1.0, metadata={"range": (0.0, 1.0)})
+
+
+@dataclass(frozen=True, slots=True)
+class VoiceReading(Message):
+    """A sentence read aloud for voice enrolment (``speech_read``): the words asked for, the
+    words heard, whether the reading could be used, and how much has been read so far."""
+
+    text: str
+    heard: str = ""
+    accepted: bool = False
+    sentences: int = 0
+    seconds: float = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class VoiceAdapted(Message):
+    """A person's voice adaptation is made (``speech_adapt``), or why it is not (``error``)."""
+
+    user_id: int
+    sentences: int = 0
+    seconds: float = 0.0
+    error: str = ""

@@ -55,9 +55,12 @@ class SpeechPipeline:
         self.next_partial = 0.0
         self.speech_start = 0.0
         self.denoise: Any = None
+        self.vocab: Any = None                  # what the recogniser knows (enrolment aligns to it)
         self.final_words = understand.domain.final_words()
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
+        self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
+        self.captured: list[np.ndarray] = []
 
     @property
     def listening(self) -> bool:
@@ -73,6 +76,14 @@ class SpeechPipeline:
 
     def sleep(self) -> None:
         self.listen_until = None
+
+    def read_aloud(self, text: str, now: float, seconds: float,
+                   heard: Callable[[str, np.ndarray, str], None]) -> None:
+        """Listen for ``text`` read aloud (voice enrolment): the next segment is shown as an
+        utterance but not understood as a command, and ``heard(text, samples, words)`` gets
+        its audio as the recogniser heard it."""
+        self.reading = (text, heard)
+        self.listen(now, seconds)
 
     def use_voice(self, transform: Any) -> None:
         """Recognise with this speaker adaptation (a path, or None), from the next segment on:
@@ -90,6 +101,7 @@ class SpeechPipeline:
         self._switch_voice()
         if self.listen_until is not None and not self.in_segment and now > self.listen_until:
             self.listen_until = None
+            self.reading = None
 
     # -- audio --------------------------------------------------------------------------
     def process(self, frames: list[Frame]) -> None:
@@ -118,11 +130,14 @@ class SpeechPipeline:
         self.next_partial = frames[0].t + self.c.partial_every
         self.stt.start()
         self.wake.start()
+        self.captured = [f.samples for f in frames] if self.reading else []
         for f in frames:
             self.stt.feed(f.samples)
             self.wake.feed(f.samples)
 
     def _audio(self, frame: Frame) -> None:
+        if self.reading:
+            self.captured.append(frame.samples)
         self.stt.feed(frame.samples)
         self.wake.feed(frame.samples)
         if frame.t >= self.next_partial:
@@ -209,7 +224,13 @@ class SpeechPipeline:
         text, confidence = self._best(transcript)
         heard, rest = self.wake.heard(text)
         end = self.ep.last_voice
-        if self.ep.voiced >= self.c.min_voiced:
+        if self.ep.voiced >= self.c.min_voiced and self.reading and self.listening:
+            expected, hand_over = self.reading
+            self.reading, self.listen_until = None, None
+            self.publish("utterance", Utterance(text=text, confidence=confidence, final=True,
+                                                start=self.speech_start, end=end))
+            hand_over(expected, np.concatenate(self.captured), text)
+        elif self.ep.voiced >= self.c.min_voiced:
             if not self.listening:
                 if heard:
                     self.publish("wake_word", Utterance(text=self.wake.phrase, start=self.speech_start,
@@ -253,6 +274,7 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig(wake_required=wake["required"], listen=wake["listen"],
                                              partial_every=stt["partial_every"]))
+    pipeline.vocab = vocab
     if stt.get("denoise"):
         from .denoise import Denoiser
         pipeline.denoise = Denoiser(float(stt["denoise"]))

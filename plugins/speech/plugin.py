@@ -22,7 +22,11 @@ Publishes ``wake_word`` (Utterance), ``utterance`` (partial, then final) and ``i
 speaks every ``say``.  Scenarios inject audio on ``audio_file`` (AudioFile) and text on
 ``speech_text`` (SpeechText).  Actions: ``speech_listen: {seconds}`` opens the microphone
 without the wake word (after a question), ``speech_sleep`` closes it.  The blackboard key
-``speech_state`` is asleep, listening or speaking.  An Intent's confidence is the NLU's,
+``speech_state`` is asleep, listening or speaking.  Voice enrolment (WS2):
+``speech_read: {text}`` listens for a sentence read aloud and publishes ``voice_reading``;
+``speech_adapt: {user_id}`` learns that user's voice from the sentences read, writes it to
+``voices`` and publishes ``voice_adapted``; the condition ``voice_prompt(i)`` gives the
+``i``-th sentence to read.  An Intent's confidence is the NLU's,
 scaled by the recogniser's word confidence (``nlu * (0.5 + 0.5 * stt)``).
 
 The plugin follows the blackboard key ``user_profile`` (the users plugin fills it at sign-in):
@@ -45,7 +49,7 @@ from .audio import Microphone, WavPlayer, read_wav
 from .config import SCHEMA, merged
 from .domain import DEFAULT_DOMAIN, LETTERS, load_domain
 from .errors import SpeechError
-from .messages import AudioFile, SpeechText
+from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
 from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
@@ -70,6 +74,8 @@ class SpeechPlugin:
         self.stopping = threading.Event()
         self.voices = default_folder()
         self.user: Any = None             # whose voice the recogniser is set for
+        self.enrolment: Any = None        # the readings of the person enrolling now
+        self.prompts: list[str] = []
 
     # -- declaration --------------------------------------------------------------------
     @hookimpl
@@ -96,7 +102,12 @@ class SpeechPlugin:
 
     @hookimpl
     def rosa_topics(self) -> dict[str, type]:
-        return {"audio_file": AudioFile, "speech_text": SpeechText}
+        return {"audio_file": AudioFile, "speech_text": SpeechText, "voice_reading": VoiceReading,
+                "voice_adapted": VoiceAdapted}
+
+    @hookimpl
+    def rosa_conditions(self) -> dict[str, Any]:
+        return {"voice_prompt": self._prompt}
 
     @hookimpl
     def rosa_blackboard(self) -> dict[str, Any]:
@@ -111,6 +122,17 @@ class SpeechPlugin:
                 primary="seconds", description="listen for a command without the wake word"),
             "speech_sleep": ActionSpec(self._sleep, {"type": "object", "additionalProperties": False},
                                        description="stop listening until the wake word"),
+            "speech_read": ActionSpec(
+                self._read, {"type": "object", "additionalProperties": False, "required": ["text"],
+                             "properties": {"text": {"type": "string", "minLength": 1},
+                                            "seconds": {"type": "number", "minimum": 0}}},
+                primary="text", description="listen for this sentence read aloud (voice enrolment); "
+                                            "publishes voice_reading"),
+            "speech_adapt": ActionSpec(
+                self._adapt, {"type": "object", "additionalProperties": False, "required": ["user_id"],
+                              "properties": {"user_id": {"type": "integer", "minimum": 0}}},
+                primary="user_id", description="learn this user's voice from the sentences read; "
+                                               "publishes voice_adapted"),
         }
 
     # -- run ----------------------------------------------------------------------------
@@ -250,3 +272,58 @@ class SpeechPlugin:
         if self.pipeline is not None:
             with self.lock:
                 self.pipeline.sleep()
+
+    # -- voice enrolment ------------------------------------------------------------------
+    def _prompt(self, i: Any) -> str:
+        """The ``i``-th sentence for a person to read aloud (cycling through 40)."""
+        if not self.prompts:
+            from .adapt import prompts
+            self.prompts = prompts(self.domain, 40, letters=self._letters())
+        return self.prompts[int(i) % len(self.prompts)]
+
+    def _read(self, ctx: Any, text: str, seconds: float = 15.0) -> None:
+        if self.pipeline is None:
+            return
+        if self.enrolment is None:
+            from .adapt import Enrolment
+            self.enrolment = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
+        with self.lock:
+            self.pipeline.read_aloud(text, ctx.now, seconds, self._heard_reading)
+
+    def _heard_reading(self, text: str, samples: Any, words: str) -> None:
+        """A reading arrived (on the thread that hears): align it, say how it went."""
+        try:
+            accepted = self.enrolment.add(samples, text)
+        except SpeechError as exc:       # the sentence has words the recogniser does not know
+            self.context.log(str(exc))
+            accepted = False
+        e = self.enrolment
+        self.context.publish("voice_reading", VoiceReading(
+            text=text, heard=words, accepted=accepted, sentences=len(e.sentences), seconds=e.frames / 100))
+
+    def _adapt(self, ctx: Any, user_id: int) -> None:
+        enrolment, self.enrolment = self.enrolment, None
+        if enrolment is None:
+            ctx.log(f"speech_adapt: nothing was read for user {user_id}")
+            self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error="nothing was read"))
+            return
+        if type(self.context.clock).__name__ == "SimClock":
+            self._learn(enrolment, user_id)
+        else:                              # about a second a sentence: off the engine loop
+            threading.Thread(target=self._learn, args=(enrolment, user_id), name="rosa-enrol",
+                             daemon=True).start()
+
+    def _learn(self, enrolment: Any, user_id: int) -> None:
+        try:
+            voice = enrolment.adapt()
+            path = voice.write(voice_file(self.voices, user_id))
+        except (SpeechError, OSError) as exc:
+            self.context.log(f"speech: no voice adaptation for user {user_id}: {exc}")
+            self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error=str(exc)))
+            return
+        self.context.log(f"speech: learnt the voice of user {user_id} from {voice.sentences} sentences, "
+                         f"written to {path}")
+        if user_id == self.user:
+            self.user = -1                  # load it at the next tick
+        self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, sentences=voice.sentences,
+                                                           seconds=voice.frames / 100))

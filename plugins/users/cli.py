@@ -6,8 +6,9 @@
     rosa-engine users [--db PATH] show NAME       one person in full
     rosa-engine users [--db PATH] forget NAME [--yes]
 
-``forget`` asks before it removes anything; without a terminal to ask on (a script, a
-pipe) it needs ``--yes``.  A mistake prints one line ``error: ...`` and exits with 2.
+``forget`` removes the person from the store and the voice adaptation kept beside it
+(``voices/user-<id>.*``).  It asks first; without a terminal to ask on (a script, a pipe)
+it needs ``--yes``.  A mistake prints one line ``error: ...`` and exits with 2.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import argparse
 import json
 import sys
 from datetime import datetime
+from pathlib import Path
 
 from rich import box
 from rich.console import Console
@@ -100,8 +102,14 @@ def _forget(store: UserStore, name: str, yes: bool, out: Console) -> int:
             out.print("nothing removed")
             return 1
     gone = store.forget(user.name)
+    # what other modules keep of this person beside the store, by user id (the speech
+    # plugin's adapted voice, voices/user-<id>.means)
+    kept = sorted((Path(store.path).parent / "voices").glob(f"user-{gone.user.id}.*"))
+    for path in kept:
+        path.unlink()
+    extra = ", their voice adaptation" if kept else ""
     out.print(f"forgot {gone.user.name} (id {gone.user.id}): user record, {gone.embeddings} face "
-              f"embeddings, {gone.progress} progress entries", highlight=False, markup=False)
+              f"embeddings, {gone.progress} progress entries{extra}", highlight=False, markup=False)
     if not gone.wiped:
         out.print("warning: another process holds the database open; old copies of the pages "
                   "leave its write-ahead log at the next checkpoint", highlight=False)

@@ -1,0 +1,221 @@
+"""Voice adaptation: a person reads sentences, and the recogniser then hears them better."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers import skip_without_speech
+
+skip_without_speech()
+
+from helpers import REPO, engine_for, step, write  # noqa: E402
+from rosa.engine.cli import main  # noqa: E402
+from rosa.plugins.speech.adapt import SHAPE, Enrolment, Voice, prompts  # noqa: E402
+from rosa.plugins.speech.domain import LETTERS, load_domain  # noqa: E402
+from rosa.plugins.speech.errors import SpeechError  # noqa: E402
+from rosa.plugins.speech.stt import PocketsphinxRecognizer  # noqa: E402
+from rosa.plugins.speech.testaudio import silence, speak, write_wav  # noqa: E402
+from rosa.plugins.speech.vocab import build  # noqa: E402
+from rosa.plugins.speech.voices import voice_file  # noqa: E402
+
+VOICE = "en-029"          # the espeak-ng voice the bundled model hears worst
+HELD_OUT = ["put the black A on the white B", "give me the white O",
+            "move the black S over there", "pick up the black R", "place it next to the white T",
+            "stack the white C on top of the black M"]
+
+
+@pytest.fixture(scope="module")
+def vocab():
+    return build(load_domain(), LETTERS, "hey rosa")
+
+
+@pytest.fixture(scope="module")
+def enrolled(vocab, tmp_path_factory) -> Path:
+    """The voice read 30 commands (none of HELD_OUT); its adapted means, written."""
+    e = Enrolment(vocab)
+    for j, text in enumerate(t for t in prompts(load_domain(), 36) if t not in HELD_OUT):
+        clip = np.concatenate([silence(0.4), speak(text, VOICE, (140, 175, 210)[j % 3]), silence(0.4)])
+        assert e.add(clip, text), text
+        if len(e.sentences) == 30:
+            break
+    return e.adapt().write(tmp_path_factory.mktemp("voices") / "user-1.means")
+
+
+def decode(recognizer: PocketsphinxRecognizer, text: str) -> str:
+    recognizer.start()
+    x = np.concatenate([silence(0.4), speak(text, VOICE), silence(0.4)])
+    for k in range(0, len(x), 160):
+        recognizer.feed(x[k:k + 160])
+    return recognizer.finish().text
+
+
+def word_errors(ref: str, hyp: str) -> int:
+    import jiwer
+    return round(jiwer.wer(ref.lower(), hyp.lower() or "<none>") * len(ref.split()))
+
+
+def test_after_enrolment_the_person_is_heard_with_fewer_errors(vocab, enrolled):
+    plain = PocketsphinxRecognizer(vocab)
+    adapted = PocketsphinxRecognizer(vocab)
+    adapted.use_voice(enrolled)
+    before = sum(word_errors(t, decode(plain, t)) for t in HELD_OUT)
+    after = [decode(adapted, t) for t in HELD_OUT]
+    errors = sum(word_errors(t, h) for t, h in zip(HELD_OUT, after))
+    assert errors < before / 2, (before, list(zip(HELD_OUT, after)))
+    assert sum(h == t for t, h in zip(HELD_OUT, after)) >= 3, after
+
+
+def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
+    voice = Voice.read(enrolled)
+    assert voice.means.shape == SHAPE and voice.sentences == 30 and voice.frames > 1000
+    again = Voice.read(voice.write(tmp_path / "copy.means"))
+    assert np.allclose(again.means, voice.means, atol=1e-5)
+
+
+def test_a_broken_voice_file_is_one_sentence_naming_it(tmp_path):
+    bad = tmp_path / "user-3.means"
+    bad.write_bytes(b"s3\nendhdr\n\x00\x01")
+    with pytest.raises(SpeechError, match="user-3.means: not a Gaussian parameter file"):
+        Voice.read(bad)
+
+
+def test_too_little_speech_is_refused_with_how_much_is_needed(vocab):
+    e = Enrolment(vocab)
+    e.add(np.concatenate([silence(0.3), speak("yes", VOICE), silence(0.3)]), "yes")
+    with pytest.raises(SpeechError, match=r"too little speech to adapt to: .* at least 10 s needed"):
+        e.adapt()
+
+
+def test_a_word_the_recogniser_does_not_know_is_named(vocab):
+    with pytest.raises(SpeechError, match="xylophone not in the recogniser's dictionary"):
+        Enrolment(vocab).add(speak("pick up the xylophone"), "pick up the xylophone")
+
+
+def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled):
+    voices = tmp_path / "voices"
+    voices.mkdir()
+    voice_file(voices, 1).write_bytes(enrolled.read_bytes())
+    (voices / "user-2.means").write_text("not a voice")
+    chart = write(tmp_path, "chart.yaml", """
+        statechart: sign_in
+        initial: out
+        states:
+          out:
+            after: {1s: alice}
+          alice:
+            enter: [{user_signed_in: 1}]
+            after: {1s: bob}
+          bob:
+            enter: [user_signed_out, {user_signed_in: 2}]
+        """)
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: voice_test
+        rate: 30
+        plugins:
+          - use: users
+            config: {{path: ":memory:", seed: [{{name: Alice}}, {{name: Bob}}]}}
+          - use: rosa.plugins.speech.plugin:SpeechPlugin
+            name: speech
+            config: {json.dumps({"source": "wav", "voices": str(voices), "tts": {"output": "none"}})}
+        charts: [{chart.name}]
+        """)
+    engine, recorder, clock = engine_for(ws)
+    engine.start()
+    stt = engine.host.plugins["speech"].pipeline.stt
+    step(engine, clock, 1.5)
+    assert stt.voice == voice_file(voices, 1)
+    step(engine, clock, 1.0)
+    engine.stop()
+    logs = [e.data.get("text", "") for e in recorder.events if e.kind == "log"]
+    assert any("recognising user 1 with their adapted voice" in m for m in logs)
+    assert any("user-2.means: not a Gaussian parameter file" in m and "recognising without it" in m
+               for m in logs)
+    assert stt.voice is None
+    assert engine.host.status["speech"] == "ok"
+
+
+def test_enrol_from_the_command_line(tmp_path, capsys):
+    readings = tmp_path / "readings"
+    for j, text in enumerate(prompts(load_domain(), 24)):
+        write_wav(readings / f"s{j:02d}.wav", speak(text, VOICE))
+        (readings / f"s{j:02d}.txt").write_text(text + "\n")
+    assert main(["speech", "enrol", "5", str(readings), "--voices", str(tmp_path / "v")]) == 0
+    assert "user 5: adapted from 24 sentences" in capsys.readouterr().out
+    assert Voice.read(tmp_path / "v" / "user-5.means").sentences == 24
+    (readings / "s03.txt").unlink()
+    assert main(["speech", "enrol", "5", str(readings)]) == 2
+    assert "s03.wav: no s03.txt beside it with the words read" in capsys.readouterr().err
+
+
+def test_prompts_name_letters_in_capitals(capsys):
+    assert main(["speech", "prompts", "30"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 30 and len(set(lines)) > 20
+    assert any(w in LETTERS for line in lines for w in line.split())
+
+
+def test_at_ws2_a_new_person_reads_the_screen_aloud_and_the_robot_learns_their_voice(tmp_path):
+    from rosa.engine.clock import SimClock
+    from rosa.engine.loop import Engine
+    from rosa.engine.messages import Attention, Face
+    from rosa.engine.workstation import load_workstation
+    from rosa.plugins.speech.messages import AudioFile
+    from rosa.plugins.users.messages import FormInput
+
+    clock = SimClock()
+    voices = tmp_path / "voices"
+    loaded = load_workstation(REPO / "workstations/ws2.yaml", clock, overrides={
+        "users": {"path": str(tmp_path / "users.sqlite")},
+        "speech": {"source": "wav", "voices": str(voices), "tts": {"output": "none"}}})
+    engine = Engine(loaded)
+    bus = engine.runtime.bus
+    screens: list[str] = []
+    readings = []
+    bus.subscribe("screen", lambda topic, m: screens.append(m.text))
+    bus.subscribe("voice_reading", lambda topic, m: readings.append(m))
+    engine.start()
+    engine.runtime.blackboard.set("voice_sentences", 12)
+    embedding = tuple(float(i % 5) / 5 for i in range(128))
+    landmarks = ((330, 140), (370, 140), (350, 160), (335, 180), (365, 180))
+    head = {"yaw": 0.0}
+    said = set()
+
+    def run(seconds):
+        for k in range(round(seconds * 30)):
+            clock.advance(1 / 30)
+            if k % 3 == 0:
+                bus.publish("attention", Attention(person_id=1, score=0.9, attentive=True,
+                                                   head_yaw=head["yaw"]))
+            if k % 6 == 1:
+                bus.publish("face", Face(box=(310, 110, 390, 200), identity=-1, embedding=embedding,
+                                         landmarks=landmarks))
+            shown = screens[-1] if screens else ""
+            quiet = engine.runtime.blackboard["speech_state"] != "speaking"
+            if shown.startswith("Please read aloud: ") and quiet and (len(screens), shown) not in said:
+                said.add((len(screens), shown))       # when the robot is quiet, the person reads
+                                                      # what the screen shows
+                text = shown.removeprefix("Please read aloud: ")
+                wav = write_wav(tmp_path / f"reading{len(said)}.wav", speak(text, VOICE))
+                bus.publish("audio_file", AudioFile(str(wav)))
+            engine.tick()
+
+    run(3.0)
+    bus.publish("form", FormInput(field="name", value="Dana"))
+    run(1.0)
+    head["yaw"] = 30.0
+    run(1.0)
+    head["yaw"] = -30.0
+    run(1.0)
+    assert engine.states() == {"registration": "voice.reading"}
+    for _ in range(40):
+        run(2.0)
+        if engine.states()["registration"] == "signed_in":
+            break
+    dana = engine.host.plugins["users"].store.by_name("Dana")
+    engine.stop()
+    assert engine.states() == {"registration": "signed_in"}
+    assert sum(r.accepted for r in readings) == 12
+    assert Voice.read(voice_file(voices, dana.id)).sentences == 12
