@@ -12,7 +12,10 @@ model (no domain knowledge) and the same NLU.
 
 Voice adaptation (``rosa-engine speech enrol``): each voice first reads 40 other commands, as a
 person would at WS2's registration, in the same noise; the rows "adapted" decode the test set
-with that voice's adapted model, switched at each command as at a sign-in.
+with that voice's adapted model, switched at each command as at a sign-in.  The row
+"learning online" has no enrolment: each voice's commands go through a pipeline of their own
+in turn, and the voice is learnt anew from the commands understood so far (the plugin's
+``adapt.online``).
 
 Figures: WER (jiwer); intent error = commands whose intent name is wrong; entity error =
 (substituted + deleted + inserted entity values) / reference entity values, the WER formula
@@ -38,7 +41,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import command, machine, progress, revision  # noqa: E402
-from rosa.plugins.speech.adapt import Enrolment, prompts  # noqa: E402
+from rosa.plugins.speech.adapt import Enrolment, Learner, prompts  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.denoise import suppress  # noqa: E402
@@ -227,14 +230,27 @@ def _enrol_task(args: tuple) -> tuple[str, str]:
 
 
 def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | None, cache: Path,
-               wake_only: bool = False, voices: dict[str, str] | None = None) -> dict[str, Any]:
-    """Play items one after another through one pipeline; collect what it published."""
+               wake_only: bool = False, voices: dict[str, str] | None = None,
+               online: str | None = None) -> dict[str, Any]:
+    """Play items one after another through one pipeline; collect what it published.
+    ``online``: learn the voice on from the commands understood (one voice's items), as the
+    plugin does for a signed-in person, saving it under this name."""
     domain = load_domain()
     nlu = nlu_train.load(domain)
     got: list[tuple[float, str, Any]] = []
     clock = {"t": 0.0}
-    pipe = assemble(merged(cfg), nlu, LETTERS, MicGate(), lambda topic, m: got.append((clock["t"], topic, m)),
+    c = merged(cfg)
+    pipe = assemble(c, nlu, LETTERS, MicGate(), lambda topic, m: got.append((clock["t"], topic, m)),
                     cache / "vocab")
+    learner = Learner(Enrolment(pipe.vocab), c["adapt"]["every"], c["adapt"]["min_confidence"]) \
+        if online else None
+    due = {"now": False}
+
+    def heard(samples: np.ndarray, words: str, confidence: float) -> None:
+        due["now"] = learner.heard(samples, words, confidence) or due["now"]
+
+    if learner is not None:
+        pipe.on_command = heard
     t = busy = 0.0
     compute = 0.0
     audio_s = 0.0
@@ -265,6 +281,10 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
         audio_s += len(clip) / 16000
         t += len(clip) / 16000
         pipe.sleep()
+        if due["now"]:                     # live, a thread does this while the person goes on
+            due["now"] = False
+            path = learner.enrolment.adapt().write(cache / "online" / f"{online}.means")
+            pipe.use_voice(path)
         mine = got[start:]
         finals = [g for g in mine if g[1] == "utterance" and g[2].final]
         intents = [g for g in mine if g[1] == "intent"]
@@ -278,7 +298,8 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
 
 def _task(args: tuple) -> tuple[str, dict[str, Any]]:
     key, items, cfg, snr, cache, wake_only, voices = args
-    return key, run_stream(items, cfg, snr, Path(cache), wake_only, voices)
+    online = key.replace(" ", "_") if key.startswith("online") else None
+    return key, run_stream(items, cfg, snr, Path(cache), wake_only, voices, online)
 
 
 # -- figures --------------------------------------------------------------------------
@@ -370,6 +391,10 @@ def main(argv: list[str] | None = None) -> int:
     chunks = [(f"{key}#{k:03d}", part, cfg, snr, cache_dir, wake_only, vf)
               for key, its, cfg, snr, cache_dir, wake_only, vf in tasks
               for k, part in enumerate(its[i:i + CHUNK] for i in range(0, len(its), CHUNK))]
+    # learning online: each voice's commands in order through one pipeline of its own
+    by_voice_items = [it for v in VOICES for it in items if it["voice"] == v]
+    chunks += [(f"online 10 dB#{k:03d}", [it for it in items if it["voice"] == v], listen, 10.0,
+                str(cache), False, None) for k, v in enumerate(VOICES)]
     chunks.sort(key=lambda c: -sum(len(it["text"]) for it in c[1]) * (4 if "general" in c[0] else 1))
     parts: dict[str, dict[str, Any]] = {}
     with ProcessPoolExecutor(args.workers) as pool:
@@ -392,6 +417,8 @@ def main(argv: list[str] | None = None) -> int:
         f["wake missed"] = float(np.mean([r["wake"] == 0 for r in wake]))
         f["paraphrase intent error"] = p["intent error"]
         rows.append((f"ours, {cond}", f))
+    f = figures(by_voice_items, runs["online 10 dB"])
+    rows.append(("ours, learning each voice online (no enrolment), 10 dB", f))
     for cond in adapted_in:
         f = figures(items, runs[f"adapted {cond}"])
         f["paraphrase intent error"] = figures(para, runs[f"para adapted {cond}"])["intent error"]
@@ -440,6 +467,10 @@ def main(argv: list[str] | None = None) -> int:
              "WER by voice, 10 dB, unadapted → adapted: "
              + ", ".join(f"{v} {pct(a)} → {pct(b)}" for (v, a), (_, b) in
                          zip(by_voice(items, runs["ours 10 dB"]), by_voice(items, runs["adapted 10 dB"]))),
+             "learning online: no enrolment; each voice's commands in turn, and every "
+             f"{merged({})['adapt']['every']} understood with confidence ≥ "
+             f"{merged({})['adapt']['min_confidence']} its voice is learnt anew from the words "
+             "recognised (errors included), as the plugin does for a signed-in person",
              f"adaptation: each voice read {len(texts)} other commands (none in the test sets) at the "
              f"three rates, in the noise of the row; {sum(len(t.split()) for t in texts)} words, "
              f"about 75 s of speech",

@@ -19,7 +19,7 @@ from rosa.plugins.speech.errors import SpeechError  # noqa: E402
 from rosa.plugins.speech.stt import PocketsphinxRecognizer  # noqa: E402
 from rosa.plugins.speech.testaudio import silence, speak, write_wav  # noqa: E402
 from rosa.plugins.speech.vocab import build  # noqa: E402
-from rosa.plugins.speech.voices import voice_file  # noqa: E402
+from rosa.plugins.speech.voices import sentences_file, voice_file  # noqa: E402
 
 VOICE = "en-029"          # the espeak-ng voice the bundled model hears worst
 HELD_OUT = ["put the black A on the white B", "give me the white O",
@@ -73,6 +73,13 @@ def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
     assert voice.means.shape == SHAPE and voice.sentences == 30 and voice.frames > 1000
     again = Voice.read(voice.write(tmp_path / "copy.means"))
     assert np.allclose(again.means, voice.means, atol=1e-5)
+
+
+def test_a_broken_file_of_read_sentences_is_one_sentence_naming_it(tmp_path, vocab):
+    bad = tmp_path / "user-3.sentences.npz"
+    bad.write_bytes(b"not numpy")
+    with pytest.raises(SpeechError, match="user-3.sentences.npz: not a file of read sentences"):
+        Enrolment(vocab).load(bad)
 
 
 def test_a_broken_voice_file_is_one_sentence_naming_it(tmp_path):
@@ -219,3 +226,49 @@ def test_at_ws2_a_new_person_reads_the_screen_aloud_and_the_robot_learns_their_v
     assert engine.states() == {"registration": "signed_in"}
     assert sum(r.accepted for r in readings) == 12
     assert Voice.read(voice_file(voices, dana.id)).sentences == 12
+    learnt_on = Enrolment(engine.host.plugins["speech"].pipeline.vocab)   # as WS1 will
+    learnt_on.load(sentences_file(voices, dana.id))
+    assert len(learnt_on.sentences) == 12
+
+
+def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_path):
+    from rosa.plugins.speech.messages import AudioFile
+    commands = ["give me the black C", "put the white O next to the black R", "pick up the black S",
+                "stack the white T on the black A", "move the black M over there",
+                "place it on top of the white U", "give me the white B"]
+    for j, text in enumerate(commands):
+        write_wav(tmp_path / f"c{j}.wav", speak(text, VOICE, 140))
+    chart = write(tmp_path, "chart.yaml", """
+        statechart: sign_in
+        initial: out
+        states:
+          out:
+            after: {0.5s: alice}
+          alice:
+            enter: [{user_signed_in: 1}]
+        """)
+    settings = {"source": "wav", "voices": str(tmp_path / "voices"), "wake": {"required": False},
+                "tts": {"output": "none"}, "adapt": {"every": 6, "min_confidence": 0.0}}
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: online_test
+        rate: 30
+        plugins:
+          - use: users
+            config: {{path: ":memory:", seed: [{{name: Alice}}]}}
+          - use: rosa.plugins.speech.plugin:SpeechPlugin
+            name: speech
+            config: {json.dumps(settings)}
+        charts: [{chart.name}]
+        """)
+    engine, recorder, clock = engine_for(ws)
+    engine.start()
+    step(engine, clock, 1.0)
+    for j in range(len(commands)):
+        engine.runtime.bus.publish("audio_file", AudioFile(str(tmp_path / f"c{j}.wav")))
+        step(engine, clock, 5.0)
+    stt = engine.host.plugins["speech"].pipeline.stt
+    engine.stop()
+    logs = [e.data.get("text", "") for e in recorder.events if e.kind == "log"]
+    assert any("learnt the voice of user 1 from 6 sentences" in m for m in logs), logs
+    assert stt.voice == voice_file(tmp_path / "voices", 1)
+    assert sentences_file(tmp_path / "voices", 1).is_file()

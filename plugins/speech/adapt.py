@@ -39,6 +39,7 @@ STREAMS = 3
 DIM = 13
 MIN_FRAMES = 1000               # 10 s of speech: less gives a model worse than none
 TAU = 1.0                       # frames' worth of trust in the transformed mean (MAP prior)
+KEEP = 300                      # the most recent sentences a voice is learnt from
 _SKIP = {"SIL", "+NSN+", "+SPN+"}
 _MAGIC = 0x11223344
 SHAPE = (42, 128, STREAMS * DIM)    # the bundled model's means: codebooks, densities, values
@@ -293,6 +294,39 @@ class Enrolment:
     def frames(self) -> int:
         return sum(end - first for s in self.sentences for _, first, end in s.words)
 
+    def save(self, path: str | Path) -> Path:
+        """The aligned sentences (features and word spans, no audio), so that another
+        workstation can learn on from them."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        kept = self.sentences[-KEEP:]
+        spans = [(i, first, end, phones) for i, s in enumerate(kept) for phones, first, end in s.words]
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez_compressed(
+            tmp, feats=np.concatenate([s.feats for s in kept]).astype(np.float32) if kept else
+            np.zeros((0, STREAMS * DIM), np.float32),
+            lengths=np.array([len(s.feats) for s in kept], np.int32),
+            spans=np.array([(i, a, b, len(p)) for i, a, b, p in spans], np.int32).reshape(-1, 4),
+            phones=np.array([x for *_, p in spans for x in p], np.int32))
+        tmp.replace(path)
+        return path
+
+    def load(self, path: str | Path) -> None:
+        """Add the sentences :meth:`save` wrote; a SpeechError names a file that is not one."""
+        try:
+            with np.load(path) as z:
+                feats, lengths, spans, phones = (z["feats"].astype(np.float64), z["lengths"],
+                                                 z["spans"], z["phones"])
+        except (OSError, KeyError, ValueError) as exc:
+            raise SpeechError(f"{path}: not a file of read sentences ({exc})") from None
+        starts = np.concatenate([[0], np.cumsum(lengths)])
+        sentences = [_Sentence(feats[a:b], []) for a, b in zip(starts[:-1], starts[1:])]
+        k = 0
+        for i, first, end, n in spans:
+            sentences[i].words.append((phones[k:k + n].tolist(), int(first), int(end)))
+            k += n
+        self.sentences = sentences + self.sentences
+
     def adapt(self, passes: int = 2, tau: float = TAU) -> Voice:
         """This person's means: ``passes`` of the linear transform, then the MAP step."""
         if self.frames < MIN_FRAMES:
@@ -300,22 +334,24 @@ class Enrolment:
                               f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
         m = self.model
         means = m.means
+        sentences = self.sentences[-KEEP:]       # a snapshot: more may arrive meanwhile
         for _ in range(passes):
-            A, b = _solve(m, *self._statistics(means))
+            A, b = _solve(m, *self._statistics(sentences, means))
             means = np.concatenate([m.means[:, :, DIM * f:DIM * f + DIM] @ A[f].T + b[f]
                                     for f in range(STREAMS)], axis=-1)
-        occ, sx = self._statistics(means)
+        occ, sx = self._statistics(sentences, means)
         out = means.copy()
         for f in range(STREAMS):
             s = slice(DIM * f, DIM * f + DIM)
             out[:, :, s] = (tau * means[:, :, s] + sx[f]) / (tau + occ[f])[..., None]
-        return Voice(out, self.frames, len(self.sentences))
+        frames = sum(end - first for s in sentences for _, first, end in s.words)
+        return Voice(out, frames, len(sentences))
 
-    def _statistics(self, means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _statistics(self, sentences: list[_Sentence], means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each Gaussian's share of the frames and the sum of its frames, per stream."""
         occ = np.zeros((STREAMS,) + means.shape[:2])
         sx = np.zeros((STREAMS,) + means.shape[:2] + (DIM,))
-        for s in self.sentences:
+        for s in sentences:
             self._accumulate(s, means, occ, sx)
         return occ, sx
 
@@ -338,6 +374,29 @@ class Enrolment:
                 np.add.at(occ[f], cb, post)
                 np.add.at(sx[f], cb, post[:, :, None] * s.feats[t, DIM * f:DIM * f + DIM][:, None, :])
 
+
+
+class Learner:
+    """The commands understood from one person, kept to learn their voice on from (the
+    recognised words stand for what was said, so only confident ones are kept)."""
+
+    def __init__(self, enrolment: Enrolment, every: int = 10, min_confidence: float = 0.8) -> None:
+        self.enrolment, self.every, self.min_confidence = enrolment, every, min_confidence
+        self.new = 0
+
+    def heard(self, samples: np.ndarray, words: str, confidence: float) -> bool:
+        """Keep one command; True when ``every`` new ones call for learning the voice anew."""
+        if confidence < self.min_confidence:
+            return False
+        try:
+            if self.enrolment.add(samples, words):
+                self.new += 1
+        except SpeechError:                # a word the dictionary lacks: not for learning
+            return False
+        if self.new < self.every or self.enrolment.frames < MIN_FRAMES:
+            return False
+        self.new = 0
+        return True
 
 
 def _solve(m: AcousticModel, occ: np.ndarray, sx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

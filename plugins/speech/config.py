@@ -15,6 +15,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
             "decoder": {"lw": 10.0}},
     "nlu": {"min_confidence": 0.45},
+    "adapt": {"online": True, "every": 10, "min_confidence": 0.8},
     "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
             "tail": 0.3, "output": "device"},
 }
@@ -68,6 +69,14 @@ SCHEMA: dict[str, Any] = {
                         "description": "pocketsphinx options, e.g. {lw: 10, wip: 0.2}"}}},
         "nlu": {"type": "object", "additionalProperties": False, "properties": {
             "min_confidence": {"type": "number", "minimum": 0, "maximum": 1}}},
+        "adapt": {"type": "object", "additionalProperties": False, "properties": {
+            "online": {"type": "boolean",
+                       "description": "learn the signed-in person's voice further from the "
+                                      "commands understood"},
+            "every": {"type": "integer", "minimum": 1,
+                      "description": "commands between two updates of their voice"},
+            "min_confidence": {"type": "number", "minimum": 0, "maximum": 1,
+                               "description": "only commands understood at least this surely"}}},
         "tts": {"type": "object", "additionalProperties": False, "properties": {
             "enabled": {"type": "boolean"},
             "voice": {"type": "string", "minLength": 1},

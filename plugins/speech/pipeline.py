@@ -60,7 +60,9 @@ class SpeechPipeline:
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
         self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
-        self.captured: list[np.ndarray] = []
+        self.captured: list[np.ndarray] = []    # the segment's audio, as the recogniser heard it
+        # called with (audio, words, intent confidence) for each command understood
+        self.on_command: Callable[[np.ndarray, str, float], None] | None = None
 
     @property
     def listening(self) -> bool:
@@ -130,14 +132,13 @@ class SpeechPipeline:
         self.next_partial = frames[0].t + self.c.partial_every
         self.stt.start()
         self.wake.start()
-        self.captured = [f.samples for f in frames] if self.reading else []
+        self.captured = [f.samples for f in frames]
         for f in frames:
             self.stt.feed(f.samples)
             self.wake.feed(f.samples)
 
     def _audio(self, frame: Frame) -> None:
-        if self.reading:
-            self.captured.append(frame.samples)
+        self.captured.append(frame.samples)
         self.stt.feed(frame.samples)
         self.wake.feed(frame.samples)
         if frame.t >= self.next_partial:
@@ -231,29 +232,33 @@ class SpeechPipeline:
                                                 start=self.speech_start, end=end))
             hand_over(expected, np.concatenate(self.captured), text)
         elif self.ep.voiced >= self.c.min_voiced:
+            command = None
             if not self.listening:
                 if heard:
                     self.publish("wake_word", Utterance(text=self.wake.phrase, start=self.speech_start,
                                                         confidence=confidence, end=end))
                     self.listen(t)
                     if rest:
-                        self._final(rest, confidence, end)
-            else:
-                if rest:
-                    self._final(rest, confidence, end)
+                        command = self._final(rest, confidence, end)
+            elif rest:
+                command = self._final(rest, confidence, end)
+            if command is not None and command.name != UNKNOWN and self.on_command is not None:
+                self.on_command(np.concatenate(self.captured), text, command.confidence)
 
-    def _final(self, text: str, confidence: float, end: float) -> None:
+    def _final(self, text: str, confidence: float, end: float) -> Intent:
         self.publish("utterance", Utterance(text=text, confidence=confidence, final=True,
                                             start=self.speech_start, end=end))
-        if self.understood(text, confidence, end) != UNKNOWN and self.c.wake_required:
+        intent = self.understood(text, confidence, end)
+        if intent.name != UNKNOWN and self.c.wake_required:
             self.listen_until = None
+        return intent
 
-    def understood(self, text: str, confidence: float, t: float) -> str:
+    def understood(self, text: str, confidence: float, t: float) -> Intent:
         u = self.nlu(text)
-        self.publish("intent", Intent(name=u.name, entities=u.entities, text=text,
-                                      confidence=round(u.confidence * (0.5 + 0.5 * confidence), 3),
-                                      timestamp=t))
-        return u.name
+        intent = Intent(name=u.name, entities=u.entities, text=text,
+                        confidence=round(u.confidence * (0.5 + 0.5 * confidence), 3), timestamp=t)
+        self.publish("intent", intent)
+        return intent
 
 
 def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: list[str],

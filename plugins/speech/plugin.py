@@ -13,6 +13,7 @@ Config (every key optional; defaults in :mod:`.config`)::
           stt: {model: domain}          # domain | grammar | general
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
           voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)
+          adapt: {online: true, every: 10, min_confidence: 0.8}
 
 On a simulated clock (scenarios, tests) the audio is processed in ``rosa_tick``, frame by frame
 as the clock passes, so every run is the same; on the wall clock a worker thread does it and
@@ -31,7 +32,9 @@ scaled by the recogniser's word confidence (``nlu * (0.5 + 0.5 * stt)``).
 
 The plugin follows the blackboard key ``user_profile`` (the users plugin fills it at sign-in):
 while a person is signed in whose voice adaptation is in ``voices`` (``rosa-engine speech
-enrol``, :mod:`.adapt`), their speech is recognised with it.
+enrol``, WS2's registration, :mod:`.adapt`), their speech is recognised with it.  With
+``adapt: {online: true}`` (the default) their voice is also learnt further from the commands
+understood with at least ``min_confidence``, anew every ``every`` commands, off the loop.
 """
 
 from __future__ import annotations
@@ -53,7 +56,7 @@ from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
 from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
-from .voices import default_folder, voice_file
+from .voices import default_folder, sentences_file, voice_file
 
 
 class SpeechPlugin:
@@ -76,6 +79,8 @@ class SpeechPlugin:
         self.user: Any = None             # whose voice the recogniser is set for
         self.enrolment: Any = None        # the readings of the person enrolling now
         self.prompts: list[str] = []
+        self.learning: Any = None         # (user id, Learner): their voice, learnt on from commands
+        self.busy = threading.Event()     # a voice is being learnt
 
     # -- declaration --------------------------------------------------------------------
     @hookimpl
@@ -229,7 +234,8 @@ class SpeechPlugin:
             self.context.blackboard.set("speech_state", state)
 
     def _follow_user(self) -> None:
-        """Recognise the signed-in person with their voice adaptation, if they have one."""
+        """Recognise the signed-in person with their voice adaptation, if they have one, and
+        learn it further from the commands they give (``adapt.online``)."""
         profile = self.context.blackboard.get("user_profile")
         user = profile.get("id") if isinstance(profile, dict) else None
         if user == self.user:
@@ -247,8 +253,40 @@ class SpeechPlugin:
                 path = None
         with self.lock:
             self.pipeline.use_voice(path)
+            self.pipeline.on_command = self._heard_command if user is not None and self.c["adapt"]["online"] \
+                else None
+            if self.learning is not None and self.learning[0] != user:
+                self.learning = None
         if path is not None:
             self.context.log(f"speech: recognising user {user} with their adapted voice")
+
+    def _heard_command(self, samples: Any, words: str, confidence: float) -> None:
+        """A command understood from the signed-in person (on the thread that hears): keep it
+        to learn their voice from, and learn it anew every ``adapt.every`` commands."""
+        if self.user is None:
+            return
+        if self.learning is None:
+            from .adapt import Enrolment, Learner
+            enrolment = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
+            saved = sentences_file(self.voices, self.user)
+            if saved.is_file():
+                try:
+                    enrolment.load(saved)
+                except SpeechError as exc:
+                    self.context.log(f"{exc}; learning the voice afresh")
+            a = self.c["adapt"]
+            self.learning = (self.user, Learner(enrolment, a["every"], a["min_confidence"]))
+        user, learner = self.learning
+        if learner.heard(samples, words, confidence) and not self.busy.is_set():
+            self._start_learning(learner.enrolment, user)
+
+    def _start_learning(self, enrolment: Any, user_id: int) -> None:
+        self.busy.set()
+        if type(self.context.clock).__name__ == "SimClock":
+            self._learn(enrolment, user_id)
+        else:                              # about a second a sentence: off the hearing thread
+            threading.Thread(target=self._learn, args=(enrolment, user_id), name="rosa-voice",
+                             daemon=True).start()
 
     @hookimpl
     def rosa_stop(self) -> None:
@@ -307,23 +345,29 @@ class SpeechPlugin:
             ctx.log(f"speech_adapt: nothing was read for user {user_id}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error="nothing was read"))
             return
-        if type(self.context.clock).__name__ == "SimClock":
-            self._learn(enrolment, user_id)
-        else:                              # about a second a sentence: off the engine loop
-            threading.Thread(target=self._learn, args=(enrolment, user_id), name="rosa-enrol",
-                             daemon=True).start()
+        saved = sentences_file(self.voices, user_id)
+        if saved.is_file():                # read before, at this or another workstation
+            try:
+                enrolment.load(saved)
+            except SpeechError as exc:
+                ctx.log(f"{exc}; learning the voice from these readings alone")
+        self._start_learning(enrolment, user_id)
 
     def _learn(self, enrolment: Any, user_id: int) -> None:
+        """Learn a voice, save it and what it was learnt from, and say so."""
         try:
             voice = enrolment.adapt()
             path = voice.write(voice_file(self.voices, user_id))
+            enrolment.save(sentences_file(self.voices, user_id))
         except (SpeechError, OSError) as exc:
             self.context.log(f"speech: no voice adaptation for user {user_id}: {exc}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error=str(exc)))
             return
+        finally:
+            self.busy.clear()
         self.context.log(f"speech: learnt the voice of user {user_id} from {voice.sentences} sentences, "
                          f"written to {path}")
         if user_id == self.user:
-            self.user = -1                  # load it at the next tick
+            self.user = -1                  # not a user id: the next tick loads the new voice
         self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, sentences=voice.sentences,
                                                            seconds=voice.frames / 100))
