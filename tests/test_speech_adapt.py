@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -101,15 +102,32 @@ def test_a_word_the_recogniser_does_not_know_is_named(vocab):
         Enrolment(vocab).add(speak("pick up the xylophone"), "pick up the xylophone")
 
 
+def signing_in(tmp_path: Path, settings: dict, people: list[str], states: str):
+    """A workstation with a user store of ``people`` and the speech plugin (``settings`` on
+    top of hearing WAVs, silently), run by a chart of ``states`` that starts at ``out``."""
+    chart = write(tmp_path, "chart.yaml", "statechart: sign_in\ninitial: out\nstates:\n"
+                  + textwrap.indent(textwrap.dedent(states).strip("\n"), "  ") + "\n")
+    config = {"source": "wav", "tts": {"output": "none"}, **settings}
+    seed = json.dumps([{"name": n} for n in people])
+    return engine_for(write(tmp_path, "ws.yaml", f"""
+        workstation: voice_test
+        rate: 30
+        plugins:
+          - use: users
+            config: {{path: ":memory:", seed: {seed}}}
+          - use: rosa.plugins.speech.plugin:SpeechPlugin
+            name: speech
+            config: {json.dumps(config)}
+        charts: [{chart.name}]
+        """))
+
+
 def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled):
     voices = tmp_path / "voices"
     voices.mkdir()
     voice_file(voices, 1).write_bytes(enrolled.read_bytes())
     (voices / "user-2.means").write_text("not a voice")
-    chart = write(tmp_path, "chart.yaml", """
-        statechart: sign_in
-        initial: out
-        states:
+    engine, recorder, clock = signing_in(tmp_path, {"voices": str(voices)}, ["Alice", "Bob"], """
           out:
             after: {1s: alice}
           alice:
@@ -118,18 +136,6 @@ def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled)
           bob:
             enter: [user_signed_out, {user_signed_in: 2}]
         """)
-    ws = write(tmp_path, "ws.yaml", f"""
-        workstation: voice_test
-        rate: 30
-        plugins:
-          - use: users
-            config: {{path: ":memory:", seed: [{{name: Alice}}, {{name: Bob}}]}}
-          - use: rosa.plugins.speech.plugin:SpeechPlugin
-            name: speech
-            config: {json.dumps({"source": "wav", "voices": str(voices), "tts": {"output": "none"}})}
-        charts: [{chart.name}]
-        """)
-    engine, recorder, clock = engine_for(ws)
     engine.start()
     stt = engine.host.plugins["speech"].pipeline.stt
     step(engine, clock, 1.5)
@@ -238,29 +244,14 @@ def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_
                 "place it on top of the white U", "give me the white B"]
     for j, text in enumerate(commands):
         write_wav(tmp_path / f"c{j}.wav", speak(text, VOICE, 140))
-    chart = write(tmp_path, "chart.yaml", """
-        statechart: sign_in
-        initial: out
-        states:
+    settings = {"voices": str(tmp_path / "voices"), "wake": {"required": False},
+                "adapt": {"every": 6, "min_confidence": 0.0}}
+    engine, recorder, clock = signing_in(tmp_path, settings, ["Alice"], """
           out:
             after: {0.5s: alice}
           alice:
             enter: [{user_signed_in: 1}]
         """)
-    settings = {"source": "wav", "voices": str(tmp_path / "voices"), "wake": {"required": False},
-                "tts": {"output": "none"}, "adapt": {"every": 6, "min_confidence": 0.0}}
-    ws = write(tmp_path, "ws.yaml", f"""
-        workstation: online_test
-        rate: 30
-        plugins:
-          - use: users
-            config: {{path: ":memory:", seed: [{{name: Alice}}]}}
-          - use: rosa.plugins.speech.plugin:SpeechPlugin
-            name: speech
-            config: {json.dumps(settings)}
-        charts: [{chart.name}]
-        """)
-    engine, recorder, clock = engine_for(ws)
     engine.start()
     step(engine, clock, 1.0)
     for j in range(len(commands)):
