@@ -119,7 +119,7 @@ states:
     states:
       reading:
         enter:
-          - speech_read: {text: "=voice_prompt(voice_read)", seconds: 20}
+          - speech_read: {text: "=voice_prompt(voice_read)", user_id: "=user", seconds: 20}
           - screen: {text: "=\"Please read aloud: \" + voice_prompt(voice_read)",
                      icons: [microphone], user: "=reg_name"}
         after:

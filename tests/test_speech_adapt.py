@@ -263,3 +263,29 @@ def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_
     assert any("learnt the voice of user 1 from 6 sentences" in m for m in logs), logs
     assert stt.voice == voice_file(tmp_path / "voices", 1)
     assert sentences_file(tmp_path / "voices", 1).is_file()
+
+
+def test_one_person_s_readings_never_count_for_the_next(tmp_path):
+    from rosa.plugins.speech.messages import AudioFile
+    write_wav(tmp_path / "reading.wav", speak("give me the black C", VOICE))
+    engine, recorder, clock = signing_in(tmp_path, {"voices": str(tmp_path / "voices")}, [], """
+          out:
+            after: {0.5s: first}
+          first:
+            enter: [{speech_read: {text: "give me the black C", user_id: 1}}]
+            after: {4s: second}
+          second:
+            enter: [{speech_read: {text: "give me the black C", user_id: 2}}, {speech_adapt: 2}]
+        """)
+    got = []
+    engine.runtime.bus.subscribe("voice_reading", lambda topic, m: got.append(m))
+    engine.runtime.bus.subscribe("voice_adapted", lambda topic, m: got.append(m))
+    engine.start()
+    step(engine, clock, 1.0)
+    engine.runtime.bus.publish("audio_file", AudioFile(str(tmp_path / "reading.wav")))
+    step(engine, clock, 4.0)
+    engine.stop()
+    assert [type(m).__name__ for m in got] == ["VoiceReading", "VoiceAdapted"]
+    assert got[0].accepted and got[0].sentences == 1
+    assert got[1].user_id == 2 and "too little speech to adapt to: 0.0 s in 0 sentences" in got[1].error
+    assert not (tmp_path / "voices").exists() or not list((tmp_path / "voices").iterdir())

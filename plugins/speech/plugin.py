@@ -23,12 +23,13 @@ Publishes ``wake_word`` (Utterance), ``utterance`` (partial, then final) and ``i
 speaks every ``say``.  Scenarios inject audio on ``audio_file`` (AudioFile) and text on
 ``speech_text`` (SpeechText).  Actions: ``speech_listen: {seconds}`` opens the microphone
 without the wake word (after a question), ``speech_sleep`` closes it.  The blackboard key
-``speech_state`` is asleep, listening or speaking.  Voice enrolment (WS2):
-``speech_read: {text}`` listens for a sentence read aloud and publishes ``voice_reading``;
-``speech_adapt: {user_id}`` learns that user's voice from the sentences read, writes it to
-``voices`` and publishes ``voice_adapted``; the condition ``voice_prompt(i)`` gives the
-``i``-th sentence to read.  An Intent's confidence is the NLU's,
+``speech_state`` is asleep, listening or speaking.  An Intent's confidence is the NLU's,
 scaled by the recogniser's word confidence (``nlu * (0.5 + 0.5 * stt)``).
+
+Voice enrolment (WS2): ``speech_read: {text, user_id}`` listens for a sentence read aloud
+by that user and publishes ``voice_reading``; ``speech_adapt: {user_id}`` learns the user's
+voice from the sentences read, writes it to ``voices`` and publishes ``voice_adapted``; the
+condition ``voice_prompt(i)`` gives the ``i``-th sentence to read.
 
 The plugin follows the blackboard key ``user_profile`` (the users plugin fills it at sign-in):
 while a person is signed in whose voice adaptation is in ``voices`` (``rosa-engine speech
@@ -77,7 +78,7 @@ class SpeechPlugin:
         self.stopping = threading.Event()
         self.voices = default_folder()
         self.user: Any = None             # whose voice the recogniser is set for
-        self.enrolment: Any = None        # the readings of the person enrolling now
+        self.enrolment: Any = None        # (user id, Enrolment): the readings of the person enrolling
         self.prompts: list[str] = []
         self.learning: Any = None         # (user id, Learner): their voice, learnt on from commands
         self.busy = threading.Event()     # a voice is being learnt
@@ -128,11 +129,13 @@ class SpeechPlugin:
             "speech_sleep": ActionSpec(self._sleep, {"type": "object", "additionalProperties": False},
                                        description="stop listening until the wake word"),
             "speech_read": ActionSpec(
-                self._read, {"type": "object", "additionalProperties": False, "required": ["text"],
+                self._read, {"type": "object", "additionalProperties": False,
+                             "required": ["text", "user_id"],
                              "properties": {"text": {"type": "string", "minLength": 1},
+                                            "user_id": {"type": "integer", "minimum": 0},
                                             "seconds": {"type": "number", "minimum": 0}}},
-                primary="text", description="listen for this sentence read aloud (voice enrolment); "
-                                            "publishes voice_reading"),
+                description="listen for this sentence read aloud by this user (voice enrolment); "
+                            "publishes voice_reading"),
             "speech_adapt": ActionSpec(
                 self._adapt, {"type": "object", "additionalProperties": False, "required": ["user_id"],
                               "properties": {"user_id": {"type": "integer", "minimum": 0}}},
@@ -319,28 +322,29 @@ class SpeechPlugin:
             self.prompts = prompts(self.domain, 40, letters=self._letters())
         return self.prompts[int(i) % len(self.prompts)]
 
-    def _read(self, ctx: Any, text: str, seconds: float = 15.0) -> None:
+    def _read(self, ctx: Any, text: str, user_id: int, seconds: float = 15.0) -> None:
         if self.pipeline is None:
             return
-        if self.enrolment is None:
+        if self.enrolment is None or self.enrolment[0] != user_id:    # a new person's readings
             from .adapt import Enrolment
-            self.enrolment = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
+            self.enrolment = (user_id, Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"]))
         with self.lock:
             self.pipeline.read_aloud(text, ctx.now, seconds, self._heard_reading)
 
     def _heard_reading(self, text: str, samples: Any, words: str) -> None:
         """A reading arrived (on the thread that hears): align it, say how it went."""
+        e = self.enrolment[1]
         try:
-            accepted = self.enrolment.add(samples, text)
+            accepted = e.add(samples, text)
         except SpeechError as exc:       # the sentence has words the recogniser does not know
             self.context.log(str(exc))
             accepted = False
-        e = self.enrolment
         self.context.publish("voice_reading", VoiceReading(
             text=text, heard=words, accepted=accepted, sentences=len(e.sentences), seconds=e.frames / 100))
 
     def _adapt(self, ctx: Any, user_id: int) -> None:
-        enrolment, self.enrolment = self.enrolment, None
+        readings, self.enrolment = self.enrolment, None
+        enrolment = readings[1] if readings is not None and readings[0] == user_id else None
         if enrolment is None:
             ctx.log(f"speech_adapt: nothing was read for user {user_id}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error="nothing was read"))
