@@ -155,9 +155,14 @@ def test_enrol_from_the_command_line(tmp_path, capsys):
     for j, text in enumerate(prompts(load_domain(), 24)):
         write_wav(readings / f"s{j:02d}.wav", speak(text, VOICE))
         (readings / f"s{j:02d}.txt").write_text(text + "\n")
-    assert main(["speech", "enrol", "5", str(readings), "--voices", str(tmp_path / "v")]) == 0
-    assert "user 5: adapted from 24 sentences" in capsys.readouterr().out
+    enrol = ["speech", "enrol", "5", str(readings), "--voices", str(tmp_path / "v")]
+    assert main(enrol) == 0
+    assert "user 5: adapted from 24 sentences (" in capsys.readouterr().out
     assert Voice.read(tmp_path / "v" / "user-5.means").sentences == 24
+    assert main(enrol) == 0                     # more readings add to the voice
+    assert "adapted from 48 sentences, 24 of them from before" in capsys.readouterr().out
+    assert main([*enrol, "--fresh"]) == 0
+    assert "adapted from 24 sentences (" in capsys.readouterr().out
     (readings / "s03.txt").unlink()
     assert main(["speech", "enrol", "5", str(readings)]) == 2
     assert "s03.wav: no s03.txt beside it with the words read" in capsys.readouterr().err

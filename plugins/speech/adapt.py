@@ -254,10 +254,9 @@ class Enrolment:
             word, _, phones = line.partition(" ")
             self.pron[word] = phones.split()
         self.sentences: list[_Sentence] = []
-        self.rejected: list[str] = []
 
     def add(self, samples: np.ndarray, text: str) -> bool:
-        """Align one read sentence; False (and noted in ``rejected``) if it cannot be."""
+        """Align one read sentence; False if the words cannot be found in the audio."""
         words = text.split()
         unknown = [w for w in words if w not in self.pron]
         if unknown:
@@ -273,11 +272,10 @@ class Enrolment:
         self.decoder.end_utt()
         logged = sorted(set(Path(self.work.name).iterdir()) - before)
         segs = list(self.decoder.seg() or []) if self.decoder.hyp() is not None else []
+        feats = features(cepstra(logged[-1])) if logged else None
         for p in logged:
-            feats = features(cepstra(p))
             p.unlink()
-        if not segs or not logged:
-            self.rejected.append(text)
+        if not segs or feats is None:         # the words could not be found in the audio
             return False
         spans = []
         for s in segs:
@@ -317,14 +315,16 @@ class Enrolment:
             with np.load(path) as z:
                 feats, lengths, spans, phones = (z["feats"].astype(np.float64), z["lengths"],
                                                  z["spans"], z["phones"])
-        except (OSError, KeyError, ValueError) as exc:
+            starts = np.concatenate([[0], np.cumsum(lengths)])
+            sentences = [_Sentence(feats[a:b], []) for a, b in zip(starts[:-1], starts[1:])]
+            k = 0
+            for i, first, end, n in spans:
+                sentences[i].words.append((phones[k:k + n].tolist(), int(first), int(end)))
+                k += n
+            if feats.shape[1:] != (STREAMS * DIM,) or int(starts[-1]) != len(feats):
+                raise ValueError("the features do not add up")
+        except (OSError, KeyError, ValueError, IndexError, TypeError) as exc:
             raise SpeechError(f"{path}: not a file of read sentences ({exc})") from None
-        starts = np.concatenate([[0], np.cumsum(lengths)])
-        sentences = [_Sentence(feats[a:b], []) for a, b in zip(starts[:-1], starts[1:])]
-        k = 0
-        for i, first, end, n in spans:
-            sentences[i].words.append((phones[k:k + n].tolist(), int(first), int(end)))
-            k += n
         self.sentences = sentences + self.sentences
 
     def adapt(self, passes: int = 2, tau: float = TAU) -> Voice:

@@ -6,7 +6,7 @@
     rosa-engine speech transcribe FILE.wav [--no-wake] [--user ID]
     rosa-engine speech say "Hello Alice" [--voice en-gb] [--wav out.wav]
     rosa-engine speech prompts [N] [--seed S]
-    rosa-engine speech enrol USER_ID FOLDER [--voices DIR]
+    rosa-engine speech enrol USER_ID FOLDER [--voices DIR] [--fresh]
 """
 
 from __future__ import annotations
@@ -50,6 +50,9 @@ def main(argv: list[str]) -> int:
     e.add_argument("folder")
     e.add_argument("--voices", help="where voice adaptations are kept; default: "
                                     "$XDG_DATA_HOME/rosa/voices")
+    e.add_argument("--fresh", action="store_true",
+                   help="forget what the voice was learnt from before (by default these "
+                        "readings are added to it)")
     e.add_argument("--tau", type=float, default=None,
                    help="how many frames of their own a Gaussian needs to move halfway to this "
                         "voice (default 1; more: a more cautious adaptation)")
@@ -147,13 +150,17 @@ def _enrol(args: argparse.Namespace) -> int:
     from .denoise import suppress
     from .errors import SpeechError
     from .vocab import build
-    from .voices import default_folder, voice_file
+    from .voices import default_folder, learn, learn_on
     folder = Path(args.folder)
     wavs = sorted(folder.glob("*.wav")) if folder.is_dir() else []
     if not wavs:
         raise SpeechError(f"{folder}: no .wav files to enrol from")
     denoise = DEFAULTS["stt"]["denoise"] if args.denoise is None else args.denoise
     enrolment = Enrolment(build(load_domain(), LETTERS, DEFAULTS["wake"]["phrase"]))
+    voices = Path(args.voices) if args.voices else default_folder()
+    before = 0
+    if not args.fresh and learn_on(enrolment, voices, args.user):
+        before = len(enrolment.sentences)
     for wav in wavs:
         txt = wav.with_suffix(".txt")
         if not txt.is_file():
@@ -165,8 +172,8 @@ def _enrol(args: argparse.Namespace) -> int:
             raise SpeechError(f"{txt}: {exc}") from None
         if not ok:
             print(f"{wav.name}: the words could not be found in the audio; left out", file=sys.stderr)
-    voice = enrolment.adapt(tau=TAU if args.tau is None else args.tau)
-    out = voice.write(voice_file(Path(args.voices) if args.voices else default_folder(), args.user))
-    print(f"user {args.user}: adapted from {voice.sentences} sentences "
+    voice, out = learn(enrolment, voices, args.user, TAU if args.tau is None else args.tau)
+    earlier = f", {before} of them from before" if before else ""
+    print(f"user {args.user}: adapted from {voice.sentences} sentences{earlier} "
           f"({voice.frames / 100:.0f} s of speech), written to {out}")
     return 0

@@ -57,7 +57,7 @@ from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
 from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
-from .voices import default_folder, sentences_file, voice_file
+from .voices import default_folder, learn, learn_on, voice_file
 
 
 class SpeechPlugin:
@@ -271,12 +271,10 @@ class SpeechPlugin:
         if self.learning is None:
             from .adapt import Enrolment, Learner
             enrolment = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
-            saved = sentences_file(self.voices, self.user)
-            if saved.is_file():
-                try:
-                    enrolment.load(saved)
-                except SpeechError as exc:
-                    self.context.log(f"{exc}; learning the voice afresh")
+            try:
+                learn_on(enrolment, self.voices, self.user)
+            except SpeechError as exc:
+                self.context.log(f"{exc}; learning the voice afresh")
             a = self.c["adapt"]
             self.learning = (self.user, Learner(enrolment, a["every"], a["min_confidence"]))
         user, learner = self.learning
@@ -349,20 +347,16 @@ class SpeechPlugin:
             ctx.log(f"speech_adapt: nothing was read for user {user_id}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error="nothing was read"))
             return
-        saved = sentences_file(self.voices, user_id)
-        if saved.is_file():                # read before, at this or another workstation
-            try:
-                enrolment.load(saved)
-            except SpeechError as exc:
-                ctx.log(f"{exc}; learning the voice from these readings alone")
+        try:                               # read before, at this or another workstation
+            learn_on(enrolment, self.voices, user_id)
+        except SpeechError as exc:
+            ctx.log(f"{exc}; learning the voice from these readings alone")
         self._start_learning(enrolment, user_id)
 
     def _learn(self, enrolment: Any, user_id: int) -> None:
         """Learn a voice, save it and what it was learnt from, and say so."""
         try:
-            voice = enrolment.adapt()
-            path = voice.write(voice_file(self.voices, user_id))
-            enrolment.save(sentences_file(self.voices, user_id))
+            voice, path = learn(enrolment, self.voices, user_id)
         except (SpeechError, OSError) as exc:
             self.context.log(f"speech: no voice adaptation for user {user_id}: {exc}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error=str(exc)))

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 
 def default_folder() -> Path:
@@ -21,3 +22,22 @@ def voice_file(folder: Path, user_id: int) -> Path:
 def sentences_file(folder: Path, user_id: int) -> Path:
     """The sentences a voice was learnt from (features, no audio), to learn on from."""
     return folder / f"user-{int(user_id)}.sentences.npz"
+
+
+def learn(enrolment: Any, folder: Path, user_id: int, tau: float | None = None) -> tuple[Any, Path]:
+    """Learn this user's voice from ``enrolment`` (an :class:`.adapt.Enrolment`), keep it and
+    what it was learnt from; the voice and the file the recogniser loads."""
+    voice = enrolment.adapt() if tau is None else enrolment.adapt(tau=tau)
+    path = voice.write(voice_file(folder, user_id))
+    enrolment.save(sentences_file(folder, user_id))
+    return voice, path
+
+
+def learn_on(enrolment: Any, folder: Path, user_id: int) -> bool:
+    """Add what this user's voice was learnt from before, if anything; False if there was
+    nothing.  A broken file is a SpeechError naming it."""
+    saved = sentences_file(folder, user_id)
+    if not saved.is_file():
+        return False
+    enrolment.load(saved)
+    return True
