@@ -24,6 +24,7 @@ through its ``mean`` option, and :meth:`.stt.PocketsphinxRecognizer.use_voice` l
 
 from __future__ import annotations
 
+import random
 import struct
 import tempfile
 from dataclasses import dataclass
@@ -80,13 +81,15 @@ class Voice:
             raise SpeechError(f"{path}: a voice of shape {means.shape}, the model needs {like}")
         if not np.all(np.isfinite(means)):
             raise SpeechError(f"{path}: the voice holds values that are not numbers")
-        return cls(means, int(header.get("frames", 0)), int(header.get("sentences", 0)))
+        counts = {k: header.get(k, "0").strip() for k in ("frames", "sentences")}
+        if not all(v.isdigit() for v in counts.values()):
+            raise SpeechError(f"{path}: the header's frames and sentences are not counts")
+        return cls(means, int(counts["frames"]), int(counts["sentences"]))
 
 
 def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
     """``n`` commands of the domain, every intent in turn, for a person to read out; letters
     are capitals (the letter names, not the article)."""
-    import random
     rng = random.Random(seed)
     names = [k for k, v in domain.intents.items() if not v.unknown]
     return [" ".join(w for w, _ in domain.sample(names[i % len(names)], rng, letters))
