@@ -112,10 +112,11 @@ states:
         guard: "event.field == 'voice' and event.value == 'skip'"
       voice_adapted:
         - target: signed_in
-          guard: "event.error == ''"
+          guard: "event.user_id == user and event.error == ''"
           actions:
             - say: "Thank you, I know your voice now."
         - target: signed_in
+          guard: "event.user_id == user"
     states:
       reading:
         enter:

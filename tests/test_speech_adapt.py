@@ -242,7 +242,7 @@ def test_at_ws2_a_new_person_reads_the_screen_aloud_and_the_robot_learns_their_v
     assert len(learnt_on.sentences) == 12
 
 
-def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_path):
+def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_path, enrolled):
     from rosa.plugins.speech.messages import AudioFile
     commands = ["give me the black C", "put the white O next to the black R", "pick up the black S",
                 "stack the white T on the black A", "move the black M over there",
@@ -257,16 +257,20 @@ def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_
           alice:
             enter: [{user_signed_in: 1}]
         """)
+    voice_file(tmp_path / "voices", 1).parent.mkdir()
+    voice_file(tmp_path / "voices", 1).write_bytes(enrolled.read_bytes())    # enrolled before
     engine.start()
     step(engine, clock, 1.0)
+    stt = engine.host.plugins["speech"].pipeline.stt
+    at_sign_in = stt.decoder
     for j in range(len(commands)):
         engine.runtime.bus.publish("audio_file", AudioFile(str(tmp_path / f"c{j}.wav")))
         step(engine, clock, 5.0)
-    stt = engine.host.plugins["speech"].pipeline.stt
     engine.stop()
     logs = [e.data.get("text", "") for e in recorder.events if e.kind == "log"]
     assert any("learnt the voice of user 1 from 6 sentences" in m for m in logs), logs
     assert stt.voice == voice_file(tmp_path / "voices", 1)
+    assert stt.decoder is not at_sign_in                # the voice learnt anew is in use
     assert sentences_file(tmp_path / "voices", 1).is_file()
 
 

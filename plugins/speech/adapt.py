@@ -111,7 +111,7 @@ def _s3(path: Path) -> tuple[np.ndarray, dict[str, str]]:
         veclen = struct.unpack(order + f"{n_feat}i", data[p + 12:p + 12 + 4 * n_feat])
         p += 12 + 4 * n_feat + 4
         size = n_cb * n_den * n_feat * DIM
-        if n_feat != STREAMS or set(veclen) != {DIM} or len(data) < p + 4 * size:
+        if min(n_cb, n_den) <= 0 or n_feat != STREAMS or set(veclen) != {DIM} or len(data) < p + 4 * size:
             raise ValueError(f"expected {STREAMS} streams of {DIM} values")
     except (ValueError, struct.error, UnicodeError) as exc:
         raise SpeechError(f"{path}: not a Gaussian parameter file ({exc})") from None
@@ -289,6 +289,7 @@ class Enrolment:
             if end > first:
                 spans.append(([self.model.phones[p] for p in phones], first, end))
         self.sentences.append(_Sentence(feats, spans))
+        del self.sentences[:-KEEP]
         return True
 
     @property
@@ -328,7 +329,7 @@ class Enrolment:
                 raise ValueError("the features do not add up")
         except (OSError, KeyError, ValueError, IndexError, TypeError) as exc:
             raise SpeechError(f"{path}: not a file of read sentences ({exc})") from None
-        self.sentences = sentences + self.sentences
+        self.sentences = (sentences + self.sentences)[-KEEP:]
 
     def adapt(self, passes: int = 2, tau: float = TAU) -> Voice:
         """This person's means: ``passes`` of the linear transform, then the MAP step."""

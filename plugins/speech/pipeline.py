@@ -87,17 +87,18 @@ class SpeechPipeline:
         self.reading = (text, heard)
         self.listen(now, seconds)
 
-    def use_voice(self, transform: Any) -> None:
+    def use_voice(self, transform: Any, reload: bool = False) -> None:
         """Recognise with this speaker adaptation (a path, or None), from the next segment on:
-        a segment under way is finished with the one it began with."""
-        if transform != self.voice:
+        a segment under way is finished with the one it began with.  ``reload``: the file
+        was written anew, read it again."""
+        if transform != self.voice or reload:
             self.voice, self.voice_pending = transform, True
         self._switch_voice()
 
     def _switch_voice(self) -> None:
         if self.voice_pending and not self.in_segment:
             self.voice_pending = False
-            self.stt.use_voice(self.voice)
+            self.stt.use_voice(self.voice, reload=True)
 
     def tick(self, now: float) -> None:
         self._switch_voice()

@@ -40,6 +40,7 @@ understood with at least ``min_confidence``, anew every ``every`` commands, off 
 
 from __future__ import annotations
 
+import functools
 import threading
 from pathlib import Path
 from typing import Any
@@ -80,8 +81,10 @@ class SpeechPlugin:
         self.user: Any = None             # whose voice the recogniser is set for
         self.enrolment: Any = None        # (user id, Enrolment): the readings of the person enrolling
         self.prompts: list[str] = []
-        self.learning: Any = None         # (user id, Learner): their voice, learnt on from commands
-        self.busy = threading.Event()     # a voice is being learnt
+        self.learning: Any = None         # (user id, Learner): commands not yet learnt from
+        self.busy = threading.Event()     # the signed-in person's voice is being learnt anew
+        self.relearnt = threading.Event() # ... and was: load it again
+        self.learning_lock = threading.Lock()   # one voice learnt at a time
 
     # -- declaration --------------------------------------------------------------------
     @hookimpl
@@ -241,8 +244,10 @@ class SpeechPlugin:
         learn it further from the commands they give (``adapt.online``)."""
         profile = self.context.blackboard.get("user_profile")
         user = profile.get("id") if isinstance(profile, dict) else None
-        if user == self.user:
+        reload = self.relearnt.is_set()
+        if user == self.user and not reload:
             return
+        self.relearnt.clear()
         self.user = user
         path = voice_file(self.voices, user) if user is not None else None
         if path is not None and not path.is_file():
@@ -255,12 +260,12 @@ class SpeechPlugin:
                 self.context.log(f"{exc}; recognising without it")
                 path = None
         with self.lock:
-            self.pipeline.use_voice(path)
+            self.pipeline.use_voice(path, reload=reload)
             self.pipeline.on_command = self._heard_command if user is not None and self.c["adapt"]["online"] \
                 else None
             if self.learning is not None and self.learning[0] != user:
                 self.learning = None
-        if path is not None:
+        if path is not None and not reload:
             self.context.log(f"speech: recognising user {user} with their adapted voice")
 
     def _heard_command(self, samples: Any, words: str, confidence: float) -> None:
@@ -270,24 +275,37 @@ class SpeechPlugin:
             return
         if self.learning is None:
             from .adapt import Enrolment, Learner
-            enrolment = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
-            try:
-                learn_on(enrolment, self.voices, self.user)
-            except SpeechError as exc:
-                self.context.log(f"{exc}; learning the voice afresh")
             a = self.c["adapt"]
-            self.learning = (self.user, Learner(enrolment, a["every"], a["min_confidence"]))
+            commands = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
+            self.learning = (self.user, Learner(commands, a["every"], a["min_confidence"]))
         user, learner = self.learning
         if learner.heard(samples, words, confidence) and not self.busy.is_set():
-            self._start_learning(learner.enrolment, user)
+            self.busy.set()
+            self._off_loop(self._learn_online, user, learner)
 
-    def _start_learning(self, enrolment: Any, user_id: int) -> None:
-        self.busy.set()
+    def _off_loop(self, work: Any, *args: Any) -> None:
+        """Learning takes about a second a sentence: a thread does it, live."""
         if type(self.context.clock).__name__ == "SimClock":
-            self._learn(enrolment, user_id)
-        else:                              # about a second a sentence: off the hearing thread
-            threading.Thread(target=self._learn, args=(enrolment, user_id), name="rosa-voice",
-                             daemon=True).start()
+            work(*args)
+        else:
+            threading.Thread(target=work, args=args, name="rosa-voice", daemon=True).start()
+
+    def _learn_online(self, user_id: int, learner: Any) -> None:
+        """Learn the voice anew from what it was learnt from so far (read now, since another
+        workstation or ``speech enrol`` may have added to it) and the commands since."""
+        from .adapt import Enrolment
+        try:
+            new = list(learner.enrolment.sentences)
+            everything = Enrolment(self.pipeline.vocab, learner.enrolment.model)
+            try:
+                learn_on(everything, self.voices, user_id)
+            except SpeechError as exc:
+                self.context.log(f"{exc}; learning the voice from the commands alone")
+            everything.sentences += new
+            if self._learn(everything, user_id):
+                del learner.enrolment.sentences[:len(new)]    # kept in the file now
+        finally:
+            self.busy.clear()
 
     @hookimpl
     def rosa_stop(self) -> None:
@@ -327,11 +345,12 @@ class SpeechPlugin:
             from .adapt import Enrolment
             self.enrolment = (user_id, Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"]))
         with self.lock:
-            self.pipeline.read_aloud(text, ctx.now, seconds, self._heard_reading)
+            self.pipeline.read_aloud(text, ctx.now, seconds, functools.partial(self._heard_reading,
+                                                                               self.enrolment[1]))
 
-    def _heard_reading(self, text: str, samples: Any, words: str) -> None:
-        """A reading arrived (on the thread that hears): align it, say how it went."""
-        e = self.enrolment[1]
+    def _heard_reading(self, e: Any, text: str, samples: Any, words: str) -> None:
+        """A reading for enrolment ``e`` arrived (on the thread that hears): align it, say
+        how it went."""
         try:
             accepted = e.add(samples, text)
         except SpeechError as exc:       # the sentence has words the recogniser does not know
@@ -342,30 +361,36 @@ class SpeechPlugin:
 
     def _adapt(self, ctx: Any, user_id: int) -> None:
         readings, self.enrolment = self.enrolment, None
+        if self.pipeline is not None:
+            with self.lock:
+                self.pipeline.reading = None   # a reading still to come counts for nobody
         enrolment = readings[1] if readings is not None and readings[0] == user_id else None
         if enrolment is None:
             ctx.log(f"speech_adapt: nothing was read for user {user_id}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error="nothing was read"))
             return
+        self._off_loop(self._learn_readings, enrolment, user_id)
+
+    def _learn_readings(self, enrolment: Any, user_id: int) -> None:
         try:                               # read before, at this or another workstation
             learn_on(enrolment, self.voices, user_id)
         except SpeechError as exc:
-            ctx.log(f"{exc}; learning the voice from these readings alone")
-        self._start_learning(enrolment, user_id)
+            self.context.log(f"{exc}; learning the voice from these readings alone")
+        self._learn(enrolment, user_id)
 
-    def _learn(self, enrolment: Any, user_id: int) -> None:
+    def _learn(self, enrolment: Any, user_id: int) -> bool:
         """Learn a voice, save it and what it was learnt from, and say so."""
         try:
-            voice, path = learn(enrolment, self.voices, user_id)
+            with self.learning_lock:
+                voice, path = learn(enrolment, self.voices, user_id)
         except (SpeechError, OSError) as exc:
             self.context.log(f"speech: no voice adaptation for user {user_id}: {exc}")
             self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, error=str(exc)))
-            return
-        finally:
-            self.busy.clear()
+            return False
         self.context.log(f"speech: learnt the voice of user {user_id} from {voice.sentences} sentences, "
                          f"written to {path}")
         if user_id == self.user:
-            self.user = -1                  # not a user id: the next tick loads the new voice
+            self.relearnt.set()            # the next tick loads it
         self.context.publish("voice_adapted", VoiceAdapted(user_id=user_id, sentences=voice.sentences,
                                                            seconds=voice.frames / 100))
+        return True

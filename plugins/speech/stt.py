@@ -44,7 +44,7 @@ class Recognizer(Protocol):
     def peek(self) -> Transcript:
         """The full decode of the audio so far; feeding more audio goes on from there."""
     def finish(self) -> Transcript: ...
-    def use_voice(self, voice: Path | None) -> None:
+    def use_voice(self, voice: Path | None, reload: bool = False) -> None:
         """Decode from the next segment on with this person's adapted model (None: without)."""
 
 
@@ -94,10 +94,11 @@ class PocketsphinxRecognizer:
         except Exception as exc:
             raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
 
-    def use_voice(self, voice: Path | None) -> None:
+    def use_voice(self, voice: Path | None, reload: bool = False) -> None:
         """Decode with a person's adapted means (:mod:`.adapt`), or the model's own, from the
-        next segment on; the cepstral mean learnt so far (the microphone's) carries over."""
-        if voice == self.voice:
+        next segment on; the cepstral mean learnt so far (the microphone's) carries over.
+        ``reload``: read the file again even if it is the one in use."""
+        if voice == self.voice and not reload:
             return
         config = dict(self.config)
         if voice is not None:

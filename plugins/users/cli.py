@@ -7,7 +7,8 @@
     rosa-engine users [--db PATH] forget NAME [--yes]
 
 ``forget`` removes the person from the store and the voice adaptation kept beside it
-(``voices/user-<id>.*``).  It asks first; without a terminal to ask on (a script, a pipe)
+(``voices/user-<id>.*``, where the speech plugin keeps voices unless its ``voices:`` says
+otherwise).  It asks first; without a terminal to ask on (a script, a pipe)
 it needs ``--yes``.  A mistake prints one line ``error: ...`` and exits with 2.
 """
 
