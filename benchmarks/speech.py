@@ -284,7 +284,7 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
         if due["now"]:                     # live, a thread does this while the person goes on
             due["now"] = False
             path = learner.enrolment.adapt().write(cache / "online" / f"{online}.means")
-            pipe.use_voice(path)
+            pipe.use_voice(path, reload=True)
         mine = got[start:]
         finals = [g for g in mine if g[1] == "utterance" and g[2].final]
         intents = [g for g in mine if g[1] == "intent"]
