@@ -1,4 +1,5 @@
-"""Where the shipped YAML lives, installed or in a checkout.
+"""Where the shipped YAML lives, installed or in a checkout, and where workstations keep the
+data they share on one machine (:func:`data_dir`).
 
 The folders ``workstations/``, ``behaviours/`` and ``scenarios/`` sit beside ``engine/`` in a
 checkout and beside ``rosa/engine`` when installed, so files that name each other with
@@ -7,6 +8,7 @@ relative paths (``../behaviours/x.yaml``) work in both.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 SHIPPED = Path(__file__).resolve().parent.parent
@@ -21,3 +23,9 @@ def find_file(name: str, folder: str) -> Path:
     if shipped.exists():
         return shipped
     return path  # the loader reports it missing, naming what was given
+
+
+def data_dir() -> Path:
+    """What the workstations of one machine share (the user store, voices):
+    ``$XDG_DATA_HOME/rosa``, else ``~/.local/share/rosa``."""
+    return Path(os.environ.get("XDG_DATA_HOME") or Path.home() / ".local" / "share") / "rosa"

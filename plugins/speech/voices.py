@@ -5,14 +5,14 @@ learnt from."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
+from rosa.engine.paths import data_dir
+
 
 def default_folder() -> Path:
-    data = os.environ.get("XDG_DATA_HOME") or Path.home() / ".local" / "share"
-    return Path(data) / "rosa" / "voices"
+    return data_dir() / "voices"
 
 
 def voice_file(folder: Path, user_id: int) -> Path:

@@ -26,7 +26,6 @@ naming the file; SQLite's own exceptions never escape.
 
 from __future__ import annotations
 
-import os
 import sqlite3
 import threading
 import time
@@ -36,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from rosa.engine.paths import data_dir
 from rosa.engine.schema import suggest
 
 from . import migrations
@@ -67,8 +67,7 @@ BUSY_TIMEOUT = 10.0
 def default_path() -> Path:
     """Where workstations on one machine share the store: ``$XDG_DATA_HOME/rosa/users.sqlite``,
     else ``~/.local/share/rosa/users.sqlite``."""
-    data = os.environ.get("XDG_DATA_HOME") or Path.home() / ".local" / "share"
-    return Path(data) / "rosa" / "users.sqlite"
+    return data_dir() / "users.sqlite"
 
 
 _USER = "SELECT id, name, preferred_hand, created, last_seen, session_status FROM users"
