@@ -34,6 +34,7 @@ import numpy as np
 
 from .domain import LETTERS, Domain
 from .errors import SpeechError
+from .stt import dithered
 from .vocab import Vocabulary, model_path
 
 STREAMS = 3
@@ -265,9 +266,7 @@ class Enrolment:
         if unknown:
             raise SpeechError(f"enrolment sentence {text!r}: {', '.join(unknown)} not in the "
                               "recogniser's dictionary")
-        rng = np.random.default_rng(0)
-        x = samples.astype(np.float32) + rng.normal(0.0, self.dither, len(samples)).astype(np.float32)
-        raw = np.clip(x, -32768, 32767).astype(np.int16).tobytes()
+        raw = dithered(samples, self.dither, np.random.default_rng(0))
         before = set(Path(self.work.name).iterdir())
         self.decoder.set_align_text(" ".join(words))
         self.decoder.start_utt()

@@ -37,6 +37,14 @@ class Transcript:
     alternatives: tuple[str, ...] = ()      # the next best word sequences, best first
 
 
+def dithered(samples: np.ndarray, amount: float, rng: np.random.Generator) -> bytes:
+    """16-bit PCM of ``samples`` with Gaussian noise of ``amount`` added (see above)."""
+    x = samples.astype(np.float32)
+    if amount:
+        x += rng.normal(0.0, amount, len(x)).astype(np.float32)
+    return np.clip(x, -32768, 32767).astype(np.int16).tobytes()
+
+
 class Recognizer(Protocol):
     def start(self) -> None: ...
     def feed(self, samples: np.ndarray) -> None: ...
@@ -120,10 +128,7 @@ class PocketsphinxRecognizer:
         self.audio = []
 
     def feed(self, samples: np.ndarray) -> None:
-        x = samples.astype(np.float32)
-        if self.dither:
-            x += self.rng.normal(0.0, self.dither, len(x)).astype(np.float32)
-        raw = np.clip(x, -32768, 32767).astype(np.int16).tobytes()
+        raw = dithered(samples, self.dither, self.rng)
         if self.peeked is not None:            # the voice went on after a peek: decode anew
             self.peeked = None
             self.decoder.start_utt()

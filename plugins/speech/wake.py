@@ -18,6 +18,7 @@ from typing import Protocol
 import numpy as np
 
 from .errors import SpeechError
+from .stt import dithered
 from .vocab import model_path
 
 
@@ -74,8 +75,7 @@ class KeyphraseWake:
     def feed(self, samples: np.ndarray) -> None:
         if self.fired:
             return
-        x = samples.astype(np.float32) + self.rng.normal(0, self.dither, len(samples)).astype(np.float32)
-        self.decoder.process_raw(np.clip(x, -32768, 32767).astype(np.int16).tobytes())
+        self.decoder.process_raw(dithered(samples, self.dither, self.rng))
         if self.decoder.hyp() is not None:
             self.fired = True
 
