@@ -163,6 +163,7 @@ class AcousticModel:
         self.phones = {p: i for i, p in enumerate(_ciphones(folder / "mdef"))}
         if len(self.phones) != len(self.means):
             raise SpeechError(f"{folder}: {len(self.phones)} phones but {len(self.means)} codebooks")
+        self.silent = {self.phones[p] for p in _SKIP if p in self.phones}   # not the voice's
 
     def gaussians(self, feats: np.ndarray, means: np.ndarray) -> np.ndarray:
         """Log density of every frame under every Gaussian: (stream, frame, codebook, density)."""
@@ -239,8 +240,14 @@ class _Sentence:
     words: list[tuple[list[int], int, int]]    # phone codebooks, first frame, end frame
 
 
+def _frames(sentences: list[_Sentence]) -> int:
+    """The speech frames of ``sentences`` (their words, not the silence around them)."""
+    return sum(end - first for s in sentences for _, first, end in s.words)
+
+
 class Enrolment:
-    """Collects read sentences of one person, then estimates their transform.
+    """Collects the sentences one person read or said (at most ``KEEP``, the latest), then
+    learns their voice from them.
 
     ``samples`` must be what the recogniser hears: 16 kHz int16 after the pipeline's noise
     suppression (:func:`.denoise.suppress`)."""
@@ -293,14 +300,14 @@ class Enrolment:
 
     @property
     def frames(self) -> int:
-        return sum(end - first for s in self.sentences for _, first, end in s.words)
+        return _frames(self.sentences)
 
     def save(self, path: str | Path) -> Path:
         """The aligned sentences (features and word spans, no audio), so that another
         workstation can learn on from them."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        kept = self.sentences[-KEEP:]
+        kept = list(self.sentences)
         spans = [(i, first, end, phones) for i, s in enumerate(kept) for phones, first, end in s.words]
         tmp = path.with_name(path.name + ".tmp.npz")
         np.savez_compressed(
@@ -337,7 +344,7 @@ class Enrolment:
                               f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
         m = self.model
         means = m.means
-        sentences = self.sentences[-KEEP:]       # a snapshot: more may arrive meanwhile
+        sentences = list(self.sentences)         # a snapshot: more may arrive meanwhile
         for _ in range(passes):
             A, b = _solve(m, *self._statistics(sentences, means))
             means = np.concatenate([m.means[:, :, DIM * f:DIM * f + DIM] @ A[f].T + b[f]
@@ -347,8 +354,7 @@ class Enrolment:
         for f in range(STREAMS):
             s = slice(DIM * f, DIM * f + DIM)
             out[:, :, s] = (tau * means[:, :, s] + sx[f]) / (tau + occ[f])[..., None]
-        frames = sum(end - first for s in sentences for _, first, end in s.words)
-        return Voice(out, frames, len(sentences))
+        return Voice(out, _frames(sentences), len(sentences))
 
     def _statistics(self, sentences: list[_Sentence], means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each Gaussian's share of the frames and the sum of its frames, per stream."""
@@ -362,11 +368,10 @@ class Enrolment:
         m = self.model
         g = m.gaussians(s.feats, means)                          # (stream, T, codebook, density)
         per_state = m.state_scores(g)
-        skip = {m.phones[p] for p in _SKIP if p in m.phones}
         for phones, first, end in s.words:
             states = np.array([3 * p + j for p in phones for j in range(3)])
             path = states[_viterbi(per_state[first:end, states])]
-            keep = np.array([st // 3 not in skip for st in path])
+            keep = np.array([st // 3 not in m.silent for st in path])
             if not keep.any():
                 continue
             t, st = first + np.nonzero(keep)[0], path[keep]

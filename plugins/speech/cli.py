@@ -112,8 +112,8 @@ def _transcribe(args: argparse.Namespace) -> int:
     pipe = assemble(c, load(load_domain()), LETTERS, MicGate(), show)
     if args.user is not None:
         from .errors import SpeechError
-        from .voices import default_folder, voice_file
-        path = voice_file(Path(args.voices) if args.voices else default_folder(), args.user)
+        from .voices import voice_file
+        path = voice_file(_voices(args), args.user)
         if not path.is_file():
             raise SpeechError(f"user {args.user} has no voice adaptation at {path}: "
                               "rosa-engine speech enrol")
@@ -150,14 +150,14 @@ def _enrol(args: argparse.Namespace) -> int:
     from .denoise import suppress
     from .errors import SpeechError
     from .vocab import build
-    from .voices import default_folder, learn, learn_on
+    from .voices import learn, learn_on
     folder = Path(args.folder)
     wavs = sorted(folder.glob("*.wav")) if folder.is_dir() else []
     if not wavs:
         raise SpeechError(f"{folder}: no .wav files to enrol from")
     denoise = DEFAULTS["stt"]["denoise"] if args.denoise is None else args.denoise
     enrolment = Enrolment(build(load_domain(), LETTERS, DEFAULTS["wake"]["phrase"]))
-    voices = Path(args.voices) if args.voices else default_folder()
+    voices = _voices(args)
     before = 0
     if not args.fresh and learn_on(enrolment, voices, args.user):
         before = len(enrolment.sentences)
@@ -177,3 +177,9 @@ def _enrol(args: argparse.Namespace) -> int:
     print(f"user {args.user}: adapted from {voice.sentences} sentences{earlier} "
           f"({voice.frames / 100:.0f} s of speech), written to {out}")
     return 0
+
+
+def _voices(args: argparse.Namespace) -> Path:
+    """The folder of voices given with ``--voices``, else the one the plugin uses by default."""
+    from .voices import default_folder
+    return Path(args.voices) if args.voices else default_folder()

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .audio import FRAME, Frame
+from .audio import FRAME, RATE, Frame
 
 
 class Denoiser:
@@ -56,6 +56,6 @@ def suppress(samples: np.ndarray, strength: float) -> np.ndarray:
     if not strength:
         return samples
     d = Denoiser(strength)
-    out = [d(Frame(k / 16000, samples[k:k + FRAME])) for k in range(0, len(samples) - FRAME + 1, FRAME)]
+    out = [d(Frame(k / RATE, samples[k:k + FRAME])) for k in range(0, len(samples) - FRAME + 1, FRAME)]
     kept = [f.samples for f in out if f is not None]
     return np.concatenate(kept) if kept else samples[:0]

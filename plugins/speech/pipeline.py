@@ -226,25 +226,27 @@ class SpeechPipeline:
         text, confidence = self._best(transcript)
         heard, rest = self.wake.heard(text)
         end = self.ep.last_voice
-        if self.ep.voiced >= self.c.min_voiced and self.reading and self.listening:
+        if self.ep.voiced < self.c.min_voiced:
+            return
+        if self.reading and self.listening:
             expected, hand_over = self.reading
             self.reading, self.listen_until = None, None
             self.publish("utterance", Utterance(text=text, confidence=confidence, final=True,
                                                 start=self.speech_start, end=end))
             hand_over(expected, np.concatenate(self.captured), text)
-        elif self.ep.voiced >= self.c.min_voiced:
-            command = None
-            if not self.listening:
-                if heard:
-                    self.publish("wake_word", Utterance(text=self.wake.phrase, start=self.speech_start,
-                                                        confidence=confidence, end=end))
-                    self.listen(t)
-                    if rest:
-                        command = self._final(rest, confidence, end)
-            elif rest:
-                command = self._final(rest, confidence, end)
-            if command is not None and command.name != UNKNOWN and self.on_command is not None:
-                self.on_command(np.concatenate(self.captured), text, command.confidence)
+            return
+        command = None
+        if not self.listening:
+            if heard:
+                self.publish("wake_word", Utterance(text=self.wake.phrase, start=self.speech_start,
+                                                    confidence=confidence, end=end))
+                self.listen(t)
+                if rest:
+                    command = self._final(rest, confidence, end)
+        elif rest:
+            command = self._final(rest, confidence, end)
+        if command is not None and command.name != UNKNOWN and self.on_command is not None:
+            self.on_command(np.concatenate(self.captured), text, command.confidence)
 
     def _final(self, text: str, confidence: float, end: float) -> Intent:
         self.publish("utterance", Utterance(text=text, confidence=confidence, final=True,
