@@ -41,7 +41,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import command, machine, progress, revision  # noqa: E402
-from rosa.plugins.speech.adapt import Enrolment, Learner, prompts  # noqa: E402
+from rosa.plugins.speech.adapt import Enrolment, Learner, Voice, prompts  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.denoise import suppress  # noqa: E402
@@ -436,6 +436,7 @@ def main(argv: list[str] | None = None) -> int:
     alarms = sum(r["wake"] for run in fa_runs for r in run["results"])
     hours = sum(run["audio"] for run in fa_runs) / 3600
     text_para = np.mean([nlu(p["text"]).name != p["intent"] for p in para])
+    enrolled_s = np.mean([Voice.read(p).frames for p in voice_files["10 dB"].values()]) / 100
     lat10 = [r["latency"] for r in runs["ours 10 dB"]["results"] if r["latency"] is not None]
     silence_s = merged({})["vad"]["silence"]
     waited = [x for x in lat10 if x >= silence_s]
@@ -473,7 +474,7 @@ def main(argv: list[str] | None = None) -> int:
              "recognised (errors included), as the plugin does for a signed-in person",
              f"adaptation: each voice read {len(texts)} other commands (none in the test sets) at the "
              f"three rates, in the noise of the row; {sum(len(t.split()) for t in texts)} words, "
-             f"about 75 s of speech",
+             f"{enrolled_s:.0f} s of speech a voice on average",
              "intent error counts a right operation with a wrong pointing variant (pick vs pick_spot) as "
              "wrong; operation error does not",
              f"wall time {time.time() - t0:.0f} s with {args.workers} workers"]
