@@ -13,7 +13,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
             "pre_roll": 0.3, "hangover": 0.1, "silence": 0.5, "quick_silence": 0.1,
             "max_length": 10.0},
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
-            "decoder": {"lw": 10.0}},
+            "decoder": {}},
     "nlu": {"min_confidence": 0.45},
     "adapt": {"online": True, "every": 10, "min_confidence": 0.8},
     "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
@@ -66,7 +66,7 @@ SCHEMA: dict[str, Any] = {
             "denoise": {"type": "number", "minimum": 0,
                         "description": "noise suppression strength, 0 for none"},
             "decoder": {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean"]},
-                        "description": "pocketsphinx options, e.g. {lw: 10, wip: 0.2}"}}},
+                        "description": "pocketsphinx options on top of the recogniser's own, e.g. {fwdflatlw: 9, wip: 0.2}"}}},
         "nlu": {"type": "object", "additionalProperties": False, "properties": {
             "min_confidence": {"type": "number", "minimum": 0, "maximum": 1}}},
         "adapt": {"type": "object", "additionalProperties": False, "properties": {

@@ -11,6 +11,13 @@ Three language models, chosen in the config (``stt.model``):
 Each transcript carries the ``nbest`` next best word sequences from the lattice, so that the
 pipeline can prefer one that makes a whole command when the best one does not.
 
+With the domain model the decoder searches a flat lexicon frame by frame as the audio comes
+(``FLAT_SEARCH``), instead of pocketsphinx's usual tree search followed by a flat pass over
+the whole utterance at its end.  The domain has a few hundred words, so the flat search keeps
+up with the audio (real-time factor about 0.04), and the full decode at every pause costs
+about 3 ms instead of 35 ms (p95 67 ms), for the same accuracy (``benchmarks/RESULTS.md``).
+The ``decoder`` options of the config go on top of these.
+
 A little noise (``dither``) is added to every frame: digital silence, as from a synthesiser
 or a muted input, otherwise throws the recogniser's noise and level estimates off.
 """
@@ -27,6 +34,7 @@ import numpy as np
 from .errors import SpeechError
 from .vocab import Vocabulary, model_path
 
+FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
 _FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "+NOISE+", "[SPEECH]", "+SPEECH+"}
 
 
@@ -68,12 +76,12 @@ class PocketsphinxRecognizer:
                               "pip install 'rosa-engine[speech]'") from None
         config: dict[str, object] = {"loglevel": "FATAL", "hmm": str(model_path("en-us/en-us"))}
         if model == "general":
-            config |= {"lm": str(model_path("en-us/en-us.lm.bin")),
+            config |= {"lm": str(model_path("en-us/en-us.lm.bin")), "lw": 10.0,
                        "dict": str(model_path("en-us/cmudict-en-us.dict"))}
         elif vocab is None:
             raise SpeechError(f"stt model {model!r} needs the domain vocabulary")
         elif model == "domain":
-            config |= {"lm": str(vocab.lm), "dict": str(vocab.dictionary)}
+            config |= {"lm": str(vocab.lm), "dict": str(vocab.dictionary), **FLAT_SEARCH}
         elif model == "grammar":
             config |= {"jsgf": str(vocab.jsgf), "dict": str(vocab.dictionary)}
         else:
@@ -94,6 +102,7 @@ class PocketsphinxRecognizer:
         self.rng = np.random.default_rng(0)
         self.active = False
         self.peeked: Transcript | None = None
+        self.cmn = ""                           # the cepstral mean the segment began with
 
     def _decoder(self, config: dict[str, object]) -> Any:
         from pocketsphinx import Decoder
@@ -122,6 +131,7 @@ class PocketsphinxRecognizer:
 
     def start(self) -> None:
         self.rng = np.random.default_rng(0)     # the same audio gives the same text
+        self.cmn = self.decoder.get_cmn()
         self.decoder.start_utt()
         self.active = True
         self.peeked = None
@@ -129,10 +139,11 @@ class PocketsphinxRecognizer:
 
     def feed(self, samples: np.ndarray) -> None:
         raw = dithered(samples, self.dither, self.rng)
-        if self.peeked is not None:            # the voice went on after a peek: decode anew
-            self.peeked = None
+        if self.peeked is not None:            # the voice went on after a peek: decode anew,
+            self.peeked = None                 # from the mean the segment began with
+            self.decoder.set_cmn(self.cmn)
             self.decoder.start_utt()
-            self.decoder.process_raw(b"".join(self.audio))
+            self._replay()
             self.active = True
         self.audio.append(raw)
         self.decoder.process_raw(raw)
@@ -153,15 +164,15 @@ class PocketsphinxRecognizer:
     def finish(self) -> Transcript:
         out = self.peek()
         self.peeked = None
+        self.segments += 1
         return out
 
     def _close(self) -> Transcript:
         self.decoder.end_utt()
         self.active = False
-        self.segments += 1
-        if self.segments <= self.warm_up:      # again, with the mean of this segment
+        if self.segments < self.warm_up:      # again, with the mean of this segment
             self.decoder.start_utt()
-            self.decoder.process_raw(b"".join(self.audio), full_utt=True)
+            self._replay()
             self.decoder.end_utt()
         hyp = self.decoder.hyp()
         if hyp is None or not hyp.hypstr:
@@ -170,6 +181,12 @@ class PocketsphinxRecognizer:
         conf = float(np.mean(probs)) if probs else 0.0
         text = " ".join(w for w in hyp.hypstr.split() if w not in _FILLERS)
         return Transcript(text, round(min(max(conf, 0.0), 1.0), 3), self._alternatives(text))
+
+    def _replay(self) -> None:
+        """Decode the segment's audio again, a frame at a time as it came: pocketsphinx's
+        flat-lexicon search can crash on one large block."""
+        for raw in self.audio:
+            self.decoder.process_raw(raw)
 
     def _alternatives(self, best: str) -> tuple[str, ...]:
         """Up to ``nbest`` other word sequences from the lattice (many paths differ only in
