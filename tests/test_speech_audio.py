@@ -118,6 +118,28 @@ def test_a_pause_inside_a_command_does_not_cut_it(nlu):
     assert intents[0].entities["destination"]["letter"] == "B"
 
 
+def test_decoding_the_words_so_far_does_not_change_what_is_heard():
+    """At a pause the pipeline decodes what it has so far; when the voice goes on, the
+    recogniser decodes the segment anew, and must hear what it would have without the pause."""
+    from rosa.plugins.speech.stt import PocketsphinxRecognizer
+    from rosa.plugins.speech.vocab import build
+
+    def heard(peek: bool) -> list[str]:
+        stt = PocketsphinxRecognizer(build(load_domain(), LETTERS, "hey rosa"))
+        out = []
+        for text in ["put the black A on the white B", "pick up the white C", "give me the black E"]:
+            x = np.concatenate([silence(0.2), speak(text), silence(0.3)])
+            stt.start()
+            for k, f in enumerate(frames_of(x, 0.0)):
+                if peek and k == len(x) // 960:
+                    stt.peek()
+                stt.feed(f.samples)
+            out.append(stt.finish().text)
+        return out
+
+    assert heard(peek=True) == heard(peek=False)
+
+
 def test_a_complete_command_is_answered_soon_after_the_voice_stops(nlu):
     x = speak("give me the black C")
     got = run(nlu, np.concatenate([silence(0.3), x]), wake={"required": False})
