@@ -28,6 +28,11 @@ LETTER_PHONES: dict[str, list[str]] = {
     "X": ["EH K S"], "Y": ["W AY"], "Z": ["Z IY", "Z EH D"],
 }
 LM_SENTENCES = 30_000
+# The share of probability the n-gram model keeps for word sequences the templates never make.
+# 0.3 (pocketsphinx's default) left room for "please M up", heard for "please help"; 0.1 cut the
+# intent error on held-out commands at 10 dB from 24 to 19 % (4.5 to 3.9 % with adaptation),
+# at a small cost on paraphrases (benchmarks/RESULTS.md).
+LM_DISCOUNT = 0.1
 
 
 def model_path(sub: str = "") -> Path:
@@ -92,7 +97,7 @@ def lm_corpus(domain: Domain, letters: list[str], wake: str | None = None, n: in
 def arpa(sentences: list[str], path: Path) -> None:
     from pocketsphinx.lm import ArpaBoLM
     with redirect_stdout(io.StringIO()):
-        lm = ArpaBoLM(text="\n".join(sentences), add_start=True, discount_mass=0.3)
+        lm = ArpaBoLM(text="\n".join(sentences), add_start=True, discount_mass=LM_DISCOUNT)
         lm.compute()
         lm.write_file(str(path))
 
@@ -110,7 +115,7 @@ class Vocabulary:
 def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | None = None,
           where: str = "speech") -> Vocabulary:
     """Write (or reuse) the dictionary, grammar and LM for this domain and letter set."""
-    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|4"
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|4"
     key = hashlib.sha256(text.encode()).hexdigest()[:16]
     folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
     words = domain.vocabulary() | set(wake.split() if wake else ())
