@@ -17,10 +17,11 @@ from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
 from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
-from rosa.plugins.speech.stt import Transcript  # noqa: E402
+from rosa.plugins.speech.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end, write_wav  # noqa: E402
 from rosa.plugins.speech.tts import MicGate, Speaker  # noqa: E402
 from rosa.plugins.speech.vad import Endpointer, make_vad  # noqa: E402
+from rosa.plugins.speech.vocab import build  # noqa: E402
 
 LETTERS = sorted(set("ABCRSTEMOPU"))
 
@@ -120,24 +121,27 @@ def test_a_pause_inside_a_command_does_not_cut_it(nlu):
 
 def test_decoding_the_words_so_far_does_not_change_what_is_heard():
     """At a pause the pipeline decodes what it has so far; when the voice goes on, the
-    recogniser decodes the segment anew, and must hear what it would have without the pause."""
-    from rosa.plugins.speech.stt import PocketsphinxRecognizer
-    from rosa.plugins.speech.vocab import build
+    recogniser decodes the segment anew, and must hear what it would have without the pause.
+    The second command is long enough for the cepstral mean's window to move within it."""
+    texts = ["give me the black E", "could you please pick up the black A and put it on top of the white B",
+             "move the black S over there"]
 
     def heard(peek: bool) -> list[str]:
         stt = PocketsphinxRecognizer(build(load_domain(), LETTERS, "hey rosa"))
         out = []
-        for text in ["put the black A on the white B", "pick up the white C", "give me the black E"]:
+        for text in texts:
             x = np.concatenate([silence(0.2), speak(text), silence(0.3)])
             stt.start()
             for k, f in enumerate(frames_of(x, 0.0)):
-                if peek and k == len(x) // 960:
+                if peek and k == len(x) // 960:       # halfway
                     stt.peek()
                 stt.feed(f.samples)
             out.append(stt.finish().text)
         return out
 
-    assert heard(peek=True) == heard(peek=False)
+    paused = heard(peek=True)
+    assert paused == heard(peek=False)
+    assert paused[0] == texts[0] and paused[2] == texts[2]
 
 
 def test_a_complete_command_is_answered_soon_after_the_voice_stops(nlu):

@@ -66,7 +66,8 @@ SCHEMA: dict[str, Any] = {
             "denoise": {"type": "number", "minimum": 0,
                         "description": "noise suppression strength, 0 for none"},
             "decoder": {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean"]},
-                        "description": "pocketsphinx options on top of the recogniser's own, e.g. {fwdflatlw: 9, wip: 0.2}"}}},
+                        "description": "pocketsphinx options on top of the recogniser's own, "
+                                       "e.g. {fwdflatlw: 9, wip: 0.2}"}}},
         "nlu": {"type": "object", "additionalProperties": False, "properties": {
             "min_confidence": {"type": "number", "minimum": 0, "maximum": 1}}},
         "adapt": {"type": "object", "additionalProperties": False, "properties": {

@@ -15,8 +15,9 @@ With the domain model the decoder searches a flat lexicon frame by frame as the 
 (``FLAT_SEARCH``), instead of pocketsphinx's usual tree search followed by a flat pass over
 the whole utterance at its end.  The domain has a few hundred words, so the flat search keeps
 up with the audio (real-time factor about 0.04), and the full decode at every pause costs
-about 3 ms instead of 35 ms (p95 67 ms), for the same accuracy (``benchmarks/RESULTS.md``).
-The ``decoder`` options of the config go on top of these.
+about 3 ms instead of 35 ms (p95 67 ms), with fewer errors, not more
+(``benchmarks/RESULTS.md``).  The ``decoder`` options of the config go on top of these; the
+language weight of this search is ``fwdflatlw``, not ``lw``.
 
 A little noise (``dither``) is added to every frame: digital silence, as from a synthesiser
 or a muted input, otherwise throws the recogniser's noise and level estimates off.
@@ -35,6 +36,7 @@ from .errors import SpeechError
 from .vocab import Vocabulary, model_path
 
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
+_BLOCK = 960                                    # bytes: 480 samples, 30 ms
 _FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "+NOISE+", "[SPEECH]", "+SPEECH+"}
 
 
@@ -58,7 +60,7 @@ class Recognizer(Protocol):
     def feed(self, samples: np.ndarray) -> None: ...
     def partial(self) -> str: ...
     def peek(self) -> Transcript:
-        """The full decode of the audio so far; feeding more audio goes on from there."""
+        """The full decode of the audio so far; more audio after it is decoded with it."""
     def finish(self) -> Transcript: ...
     def use_voice(self, voice: Path | None, reload: bool = False) -> None:
         """Decode from the next segment on with this person's adapted model (None: without)."""
@@ -83,7 +85,7 @@ class PocketsphinxRecognizer:
         elif model == "domain":
             config |= {"lm": str(vocab.lm), "dict": str(vocab.dictionary), **FLAT_SEARCH}
         elif model == "grammar":
-            config |= {"jsgf": str(vocab.jsgf), "dict": str(vocab.dictionary)}
+            config |= {"jsgf": str(vocab.jsgf), "dict": str(vocab.dictionary), "lw": 10.0}
         else:
             raise SpeechError(f"unknown stt model {model!r}; expected domain, grammar or general")
         options = dict(options or {})
@@ -102,7 +104,7 @@ class PocketsphinxRecognizer:
         self.rng = np.random.default_rng(0)
         self.active = False
         self.peeked: Transcript | None = None
-        self.cmn = ""                           # the cepstral mean the segment began with
+        self.cmn = self.decoder.get_cmn()       # the cepstral mean the segment began with
 
     def _decoder(self, config: dict[str, object]) -> Any:
         from pocketsphinx import Decoder
@@ -131,7 +133,10 @@ class PocketsphinxRecognizer:
 
     def start(self) -> None:
         self.rng = np.random.default_rng(0)     # the same audio gives the same text
+        # Set, not only read: setting the mean also resets its running window, so that a
+        # decode anew after a peek starts from exactly the state the first one did.
         self.cmn = self.decoder.get_cmn()
+        self.decoder.set_cmn(self.cmn)
         self.decoder.start_utt()
         self.active = True
         self.peeked = None
@@ -146,7 +151,7 @@ class PocketsphinxRecognizer:
             self._replay()
             self.active = True
         self.audio.append(raw)
-        self.decoder.process_raw(raw)
+        self._process(raw)
 
     def partial(self) -> str:
         if self.peeked is not None:
@@ -155,8 +160,9 @@ class PocketsphinxRecognizer:
         return hyp.hypstr if hyp is not None else ""
 
     def peek(self) -> Transcript:
-        """Close the utterance and decode it in full (the partial hypothesis of the first
-        pass often has the last word wrong); if more audio comes, it is decoded again."""
+        """Close the utterance and decode it in full (the running hypothesis often has the
+        last word wrong); if more audio comes, the segment is decoded again from its start,
+        which costs about a twentieth of its length."""
         if self.peeked is None:
             self.peeked = self._close() if self.active else Transcript("", 0.0)
         return self.peeked
@@ -183,10 +189,15 @@ class PocketsphinxRecognizer:
         return Transcript(text, round(min(max(conf, 0.0), 1.0), 3), self._alternatives(text))
 
     def _replay(self) -> None:
-        """Decode the segment's audio again, a frame at a time as it came: pocketsphinx's
-        flat-lexicon search can crash on one large block."""
+        """Decode the segment's audio again, as it came."""
         for raw in self.audio:
-            self.decoder.process_raw(raw)
+            self._process(raw)
+
+    def _process(self, raw: bytes) -> None:
+        """Audio into the decoder in frames of 30 ms at most: pocketsphinx's flat-lexicon
+        search crashes on one large block."""
+        for i in range(0, len(raw), _BLOCK):
+            self.decoder.process_raw(raw[i:i + _BLOCK])
 
     def _alternatives(self, best: str) -> tuple[str, ...]:
         """Up to ``nbest`` other word sequences from the lattice (many paths differ only in
