@@ -29,7 +29,7 @@ LETTER_PHONES: dict[str, list[str]] = {
 }
 LM_SENTENCES = 30_000
 # The share of probability the n-gram model keeps for word sequences the templates never make.
-# 0.3 (pocketsphinx's default) left room for "please M up", heard for "please help"; 0.1 cut the
+# 0.3 (the earlier setting) left room for "please M up", heard for "please help"; 0.1 cut the
 # intent error on held-out commands at 10 dB from 24 to 19 % (4.5 to 3.9 % with adaptation),
 # at a small cost on paraphrases (benchmarks/RESULTS.md).
 LM_DISCOUNT = 0.1
