@@ -144,7 +144,7 @@ def _prompts(args: argparse.Namespace) -> int:
 
 
 def _enrol(args: argparse.Namespace) -> int:
-    from .adapt import TAU, Enrolment
+    from .adapt import Enrolment
     from .audio import read_wav
     from .config import DEFAULTS
     from .denoise import suppress
@@ -172,7 +172,7 @@ def _enrol(args: argparse.Namespace) -> int:
             raise SpeechError(f"{txt}: {exc}") from None
         if not ok:
             print(f"{wav.name}: the words could not be found in the audio; left out", file=sys.stderr)
-    voice, out = learn(enrolment, voices, args.user, TAU if args.tau is None else args.tau)
+    voice, out = learn(enrolment, voices, args.user, args.tau)
     earlier = f", {before} of them from before" if before else ""
     print(f"user {args.user}: adapted from {voice.sentences} sentences{earlier} "
           f"({voice.frames / 100:.0f} s of speech), written to {out}")

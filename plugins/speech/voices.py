@@ -26,7 +26,8 @@ def sentences_file(folder: Path, user_id: int) -> Path:
 
 def learn(enrolment: Any, folder: Path, user_id: int, tau: float | None = None) -> tuple[Any, Path]:
     """Learn this user's voice from ``enrolment`` (an :class:`.adapt.Enrolment`), keep it and
-    what it was learnt from; the voice and the file the recogniser loads."""
+    what it was learnt from; the voice and the file the recogniser loads.  ``tau``: the MAP
+    prior, None for :data:`.adapt.TAU`."""
     voice = enrolment.adapt() if tau is None else enrolment.adapt(tau=tau)
     path = voice.write(voice_file(folder, user_id))
     enrolment.save(sentences_file(folder, user_id))
