@@ -13,6 +13,7 @@ skip_without_speech()
 from rosa.engine.messages import Say  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
+from rosa.plugins.speech.denoise import Denoiser  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
 from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
@@ -149,6 +150,34 @@ def test_a_complete_command_is_answered_soon_after_the_voice_stops(nlu):
     got = run(nlu, np.concatenate([silence(0.3), x]), wake={"required": False})
     at = next(t for topic, _, t in got if topic == "intent")
     assert at - (0.3 + speech_end(x)) < 0.4          # not the 0.5 s silence of an unfinished one
+
+
+def test_a_slow_speaker_pausing_before_and_is_not_cut_off(nlu):
+    """espeak-ng at 140 words a minute pauses before "and" for about the hangover; "take the
+    piece in my hand" is a whole command, but one that may go on with where the cube goes."""
+    x = speak("take the piece in my hand and set it where i am pointing", rate=140)
+    got = run(nlu, mix(np.concatenate([silence(0.3), x]), 10.0, seed=1), wake={"required": False})
+    assert [m.name for t, m, _ in got if t == "intent"] == ["take_place_spot"]
+    assert finals(got) == ["take the piece in my hand and set it where i am pointing"]
+
+
+def test_a_take_that_does_not_go_on_is_still_answered_soon(nlu):
+    x = speak("take my cube", rate=140)
+    x = x[: int(speech_end(x) * RATE)]
+    got = run(nlu, np.concatenate([silence(0.3), x]), wake={"required": False})
+    (name, at), = [(m.name, t) for topic, m, t in got if topic == "intent"]
+    assert name == "take" and at - (0.3 + len(x) / RATE) < 0.4
+
+
+def test_the_vad_hears_each_frame_before_the_denoiser_hands_it_on():
+    d = Denoiser(2.5)
+    rng = np.random.default_rng(0)
+    for k in range(40):                                      # noise: learnt as the floor
+        d(Frame(k * FRAME_S, rng.normal(0, 100, 480).astype(np.int16)))
+    tone = (3000 * np.sin(np.arange(480) * 2 * np.pi * 440 / RATE)).astype(np.int16)
+    out = d(Frame(40 * FRAME_S, tone))
+    assert out.t == 39 * FRAME_S and np.abs(out.samples).max() < 1000      # a frame late
+    assert np.abs(d.heard).max() > 2000                                   # at once
 
 
 def test_a_next_best_guess_that_makes_a_whole_command_is_preferred(nlu):

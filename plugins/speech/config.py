@@ -11,7 +11,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
              "listen": 6.0},
     "vad": {"engine": "silero", "aggressiveness": 2, "threshold": 0.5, "onset": 0.09,
             "pre_roll": 0.3, "hangover": 0.1, "silence": 0.5, "quick_silence": 0.1,
-            "max_length": 10.0},
+            "go_on": 0.5, "go_on_max": 0.21, "max_length": 10.0},
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
             "decoder": {}},
     "nlu": {"min_confidence": 0.45},
@@ -57,7 +57,11 @@ SCHEMA: dict[str, Any] = {
             "aggressiveness": {"type": "integer", "minimum": 0, "maximum": 3},
             "threshold": {"type": "number", "minimum": 0, "maximum": 1},
             **{k: _SECONDS for k in ("onset", "pre_roll", "hangover", "silence", "quick_silence",
-                                     "max_length")}}},
+                                     "go_on_max", "max_length")},
+            "go_on": {"type": "number", "minimum": 0,
+                      "description": "pause that ends a pick or take that may go on (\"and put "
+                                     "it on the B\"), in words of the speaker's pace; at most "
+                                     "go_on_max seconds, at least the hangover"}}},
         "stt": {"type": "object", "additionalProperties": False, "properties": {
             "model": {"enum": ["domain", "grammar", "general"]},
             "partial_every": _SECONDS, "dither": _SECONDS,

@@ -3,7 +3,10 @@
 A streaming spectral gain (a Wiener-like rule with a floor) on 60 ms windows overlapping by
 half.  The noise spectrum is the minimum of the smoothed spectrum over the last 1.5 s (minimum
 statistics), so a fan, a hum or the room's rumble is taken out before the VAD and the
-recogniser hear it, while clean speech passes unchanged.  It delays the audio by one frame.
+recogniser hear it, while clean speech passes unchanged.  It delays the audio by one frame:
+the overlap-add needs the next window.  The VAD need not wait for it: ``heard`` is the newest
+frame cleaned at once with the same gain (the window's bins at the frame's own frequencies),
+so the endpointer hears the voice stop 30 ms sooner.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ class Denoiser:
         self.history: np.ndarray | None = None
         self.k = 0
         self.pending: Frame | None = None
+        self.heard = np.zeros(FRAME, np.int16)   # the newest frame, cleaned without delay
 
     def __call__(self, frame: Frame) -> Frame | None:
         """The frame before ``frame``, cleaned (None for the very first frame)."""
@@ -43,6 +47,8 @@ class Denoiser:
         noise = self.BIAS * self.history.min(axis=0)
         gain = np.maximum(1 - self.strength * noise / np.maximum(power, 1e-9), self.floor)
         out = np.fft.irfft(spec * gain, 2 * FRAME) * self.window
+        now = np.fft.irfft(np.fft.rfft(x) * gain[::2], FRAME)
+        self.heard = np.clip(np.round(now), -32768, 32767).astype(np.int16)
         samples = self.tail + out[:FRAME]
         self.tail = out[FRAME:]
         ready, self.pending = self.pending, frame

@@ -8,8 +8,11 @@ it decodes what it has heard in full and asks whether that is a whole command: a
 with the cubes and places its operation needs, that does not end in a word no command ends
 with ("put the", "could you").  If so the segment ends after the endpointer's
 ``quick_silence``, otherwise only after the longer ``silence``, so that "put the black A ...
-on the B" is not cut but "yes" is answered at once.  After a command that was not understood
-the microphone stays open.
+on the B" is not cut but "yes" is answered at once.  A whole command that only puts a cube
+into the gripper ("take my cube") may still go on with where the cube goes ("... and put it
+on the B"): it ends after a pause measured against the speaker's pace (``go_on``), so a slow
+speaker's pause before "and" does not cut it.  After a command that was not understood the
+microphone stays open.
 """
 
 from __future__ import annotations
@@ -39,6 +42,8 @@ class PipelineConfig:
     partial_every: float = 0.3
     min_voiced: float = 0.12        # shorter segments are clicks or breaths, never commands
     complete_confidence: float = 0.7
+    go_on: float = 0.5              # pause, in words of the speaker's pace, that ends a pick
+    go_on_max: float = 0.21         # ... or take that may go on ("and put it on the B")
 
 
 class SpeechPipeline:
@@ -51,6 +56,7 @@ class SpeechPipeline:
         self.listen_until: float | None = None
         self.in_segment = False
         self.checked = False
+        self.go_on_wait: float | None = None    # the pause that ends a command that may go on
         self.last_partial = ""
         self.next_partial = 0.0
         self.speech_start = 0.0
@@ -111,11 +117,15 @@ class SpeechPipeline:
         for frame in frames:
             if self.gate.is_closed(frame.t):
                 frame = Frame(frame.t, _SILENCE)
+            heard = None
             if self.denoise is not None:
-                frame = self.denoise(frame)
-                if frame is None:
+                # the recogniser gets the cleaned audio a frame late; the VAD judges the
+                # newest frame at once, and its time is the one the segment keeps
+                cleaned = self.denoise(frame)
+                if cleaned is None:
                     continue
-            for kind, data in self.ep(frame):
+                frame, heard = Frame(frame.t, cleaned.samples), self.denoise.heard
+            for kind, data in self.ep(frame, heard):
                 if kind == "start":
                     self._start(data)
                 elif kind == "audio":
@@ -162,6 +172,10 @@ class SpeechPipeline:
         if quiet < FRAME_S:               # voice again: a new pause will be judged anew
             self.checked = False
             self.ep.complete = False
+            self.go_on_wait = None
+            return
+        if self.go_on_wait is not None and quiet >= self.go_on_wait:
+            self.go_on_wait, self.ep.complete = None, True
             return
         if self.checked or quiet < self.ep.c.hangover:
             return
@@ -172,8 +186,26 @@ class SpeechPipeline:
             self.ep.complete = True       # not for us: end it soon
         elif not rest:
             self.ep.complete = heard      # the wake phrase alone
+        elif self.is_complete(rest) and self.may_go_on(rest):
+            wait = self.go_on_pause(len(text.split()))
+            self.ep.complete = quiet >= wait
+            self.go_on_wait = None if self.ep.complete else wait
         else:
             self.ep.complete = self.is_complete(rest)
+
+    def may_go_on(self, text: str) -> bool:
+        """Whether a whole command only puts a cube into the gripper (pick, take), so that
+        the speaker may go on with where it goes ("take my cube ... and put it on the B")."""
+        op = self.nlu.domain.intents[self.nlu(text).name].operation
+        return bool(op) and self.nlu.domain.operations[op]["destination"] == "gripper"
+
+    def go_on_pause(self, words: int) -> float:
+        """The pause after which such a command is over: ``go_on`` of the time the speaker
+        takes for a word, between the hangover and ``go_on_max``.  A slow speaker pauses
+        longer before "and" (espeak-ng at 140 words a minute for 120-150 ms, as long as the
+        hangover); a fast one is answered as soon as any other command."""
+        per_word = (self.ep.last_voice - self.speech_start) / max(words, 1)
+        return min(self.c.go_on_max, max(self.ep.c.hangover, self.c.go_on * per_word))
 
     def _best(self, t: Transcript, pausing: bool = False) -> tuple[str, float]:
         """The recogniser's best words and confidence, unless they make no whole command and
@@ -281,7 +313,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig(wake_required=wake["required"], listen=wake["listen"],
-                                             partial_every=stt["partial_every"]))
+                                             partial_every=stt["partial_every"], go_on=vad["go_on"],
+                                             go_on_max=vad["go_on_max"]))
     pipeline.vocab = vocab
     if stt.get("denoise"):
         from .denoise import Denoiser

@@ -116,8 +116,10 @@ class Endpointer:
         self.window.clear()
         self.vad.reset()
 
-    def __call__(self, frame: Frame) -> list[tuple[str, object]]:
-        voiced = self.vad(frame.samples) >= self.c.threshold
+    def __call__(self, frame: Frame, heard: np.ndarray | None = None) -> list[tuple[str, object]]:
+        """``heard``: what the VAD judges instead of the frame's own samples, when the audio
+        lags the judgement (the denoiser's undelayed view, :mod:`.denoise`)."""
+        voiced = self.vad(frame.samples if heard is None else heard) >= self.c.threshold
         if not self.active:
             self.history.append((frame, voiced))
             self.window.append(voiced)
