@@ -169,6 +169,54 @@ def test_a_take_that_does_not_go_on_is_still_answered_soon(nlu):
     assert name == "take" and at - (0.3 + len(x) / RATE) < 0.4
 
 
+def test_the_pause_that_ends_a_pick_follows_the_speakers_pace(nlu):
+    pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
+    pipe.speech_start, pipe.ep.last_voice = 10.0, 13.5        # 8 words in 3.5 s: slow
+    assert pipe.go_on_pause(8) == pytest.approx(0.21)         # half a word, at most 0.21 s
+    pipe.ep.last_voice = 12.4                                  # 8 words in 2.4 s
+    assert pipe.go_on_pause(8) == pytest.approx(0.15)
+    pipe.ep.last_voice = 10.6                                  # 3 words in 0.6 s: fast
+    assert pipe.go_on_pause(3) == pytest.approx(0.1)          # the hangover
+    assert pipe.may_go_on("take my cube") and pipe.may_go_on("pick up the black A")
+    assert not pipe.may_go_on("put the black A on the white B") and not pipe.may_go_on("yes")
+
+
+def test_a_wait_longer_than_the_silence_is_one_sentence(nlu):
+    with pytest.raises(SpeechError, match=r"config\.vad\.go_on_max is 0\.6 s.*less than the silence"):
+        assemble(merged({"vad": {"go_on_max": 0.6}}), nlu, LETTERS, MicGate(), lambda *a: None)
+
+
+def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
+    """"on" ends only "hold on"; "place it on" is the start of "place it on top of the U",
+    not "place it there"."""
+    pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
+    assert not pipe.is_complete("place it on") and pipe.may_continue("place it on")
+    assert pipe.is_complete("place it on the white U") and pipe.is_complete("hold on")
+
+
+def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
+    class Marks:                       # a frame is voice when its samples say so
+        def __call__(self, samples):
+            return float(samples[1])
+
+        def reset(self):
+            pass
+
+    voiced = [0] * 12 + [1] * 10 + [0] * 6 + [1] * 8 + [0] * 30
+    content = [np.array([k, v] + [0] * 478, np.int16) for k, v in enumerate(voiced)]
+
+    def heard(lag: bool) -> list[int]:
+        ep, out = Endpointer(Marks()), []
+        for k in range(1 if lag else 0, len(content)):
+            frame = Frame(k * FRAME_S, content[k - 1] if lag else content[k])
+            for kind, data in ep(frame, content[k] if lag else None):
+                out += [int(f.samples[0]) for f in data] if kind == "start" else \
+                       [int(data.samples[0])] if kind == "audio" else []
+        return out
+
+    assert heard(lag=True) == heard(lag=False) != []
+
+
 def test_the_vad_hears_each_frame_before_the_denoiser_hands_it_on():
     d = Denoiser(2.5)
     rng = np.random.default_rng(0)
@@ -178,6 +226,23 @@ def test_the_vad_hears_each_frame_before_the_denoiser_hands_it_on():
     out = d(Frame(40 * FRAME_S, tone))
     assert out.t == 39 * FRAME_S and np.abs(out.samples).max() < 1000      # a frame late
     assert np.abs(d.heard).max() > 2000                                   # at once
+
+
+def test_noise_is_still_taken_out_just_after_the_robot_spoke():
+    """While the robot speaks the microphone is gated to silence; that silence is not the
+    room's noise, so the noise suppression must not learn from it."""
+    rng = np.random.default_rng(1)
+
+    def rms_after_gate(learn: bool) -> float:
+        d = Denoiser(2.5)
+        for k in range(60):
+            d(Frame(k * FRAME_S, rng.normal(0, 300, 480).astype(np.int16)))
+        for k in range(60, 120):
+            d(Frame(k * FRAME_S, np.zeros(480, np.int16)), learn=learn)
+        out = [d(Frame(k * FRAME_S, rng.normal(0, 300, 480).astype(np.int16))) for k in range(120, 130)]
+        return float(np.sqrt(np.mean(np.concatenate([f.samples for f in out[2:]]).astype(float) ** 2)))
+
+    assert rms_after_gate(learn=False) < 0.5 * 300 < rms_after_gate(learn=True)
 
 
 def test_a_next_best_guess_that_makes_a_whole_command_is_preferred(nlu):

@@ -31,20 +31,26 @@ class Denoiser:
         self.pending: Frame | None = None
         self.heard = np.zeros(FRAME, np.int16)   # the newest frame, cleaned without delay
 
-    def __call__(self, frame: Frame) -> Frame | None:
-        """The frame before ``frame``, cleaned (None for the very first frame)."""
+    def __call__(self, frame: Frame, learn: bool = True) -> Frame | None:
+        """The frame before ``frame``, cleaned (None for the very first frame); ``heard``
+        is then ``frame`` itself, cleaned at once.  That uses the gain of the window that
+        ends with it, which spans the frame before too, so just after the voice stops the
+        newest frame keeps a little more noise than the delayed output does -- good enough
+        for the VAD.  ``learn=False``: the frame is not noise to learn from (the microphone
+        is gated while the robot speaks), so the noise estimate stays as it was."""
         x = frame.samples.astype(np.float64)
         block = np.concatenate([self.previous, x]) * self.window
         self.previous = x
         spec = np.fft.rfft(block)
         power = spec.real ** 2 + spec.imag ** 2
-        if self.smooth is None:
-            self.smooth = power.copy()
-            self.history = np.repeat(power[None, :], self.HISTORY, axis=0)
-        self.smooth = 0.8 * self.smooth + 0.2 * power
-        self.history[self.k % self.HISTORY] = self.smooth
-        self.k += 1
-        noise = self.BIAS * self.history.min(axis=0)
+        if learn:
+            if self.smooth is None or self.history is None:
+                self.smooth = power.copy()
+                self.history = np.repeat(power[None, :], self.HISTORY, axis=0)
+            self.smooth = 0.8 * self.smooth + 0.2 * power
+            self.history[self.k % self.HISTORY] = self.smooth
+            self.k += 1
+        noise = self.BIAS * self.history.min(axis=0) if self.history is not None else 0.0
         gain = np.maximum(1 - self.strength * noise / np.maximum(power, 1e-9), self.floor)
         out = np.fft.irfft(spec * gain, 2 * FRAME) * self.window
         now = np.fft.irfft(np.fft.rfft(x) * gain[::2], FRAME)

@@ -25,6 +25,8 @@ import numpy as np
 from rosa.engine.messages import Intent, Utterance
 
 from .audio import FRAME, FRAME_S, Frame
+from .denoise import Denoiser
+from .errors import SpeechError
 from .nlu.understand import UNKNOWN, Understanding, Understood
 from .stt import Recognizer, Transcript
 from .tts import MicGate
@@ -32,6 +34,7 @@ from .vad import Endpointer
 from .wake import WakeDetector, strip_phrase
 
 Publish = Callable[[str, Any], None]
+_EPS = 1e-6                         # frame times are sums of floats: 7 frames may be 0.2099...
 _SILENCE = np.zeros(FRAME, np.int16)
 
 
@@ -60,9 +63,13 @@ class SpeechPipeline:
         self.last_partial = ""
         self.next_partial = 0.0
         self.speech_start = 0.0
-        self.denoise: Any = None
+        self.denoise: Denoiser | None = None
         self.vocab: Any = None                  # what the recogniser knows (enrolment aligns to it)
         self.final_words = understand.domain.final_words()
+        domain = understand.domain
+        # per intent: the words its commands end with, and those they have further in
+        self.inner = {k: domain.words(k) - domain.final_words(k) for k, v in domain.intents.items()
+                      if not v.unknown}
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
         self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
@@ -115,13 +122,14 @@ class SpeechPipeline:
     # -- audio --------------------------------------------------------------------------
     def process(self, frames: list[Frame]) -> None:
         for frame in frames:
-            if self.gate.is_closed(frame.t):
+            gated = self.gate.is_closed(frame.t)
+            if gated:
                 frame = Frame(frame.t, _SILENCE)
             heard = None
             if self.denoise is not None:
                 # the recogniser gets the cleaned audio a frame late; the VAD judges the
                 # newest frame at once, and its time is the one the segment keeps
-                cleaned = self.denoise(frame)
+                cleaned = self.denoise(frame, learn=not gated)
                 if cleaned is None:
                     continue
                 frame, heard = Frame(frame.t, cleaned.samples), self.denoise.heard
@@ -139,6 +147,7 @@ class SpeechPipeline:
 
     def _start(self, frames: list[Frame]) -> None:
         self.in_segment, self.checked, self.last_partial = True, False, ""
+        self.go_on_wait = None
         self.speech_start = frames[0].t + max(0.0, len(frames) * FRAME_S - 2 * self.ep.c.onset)
         self.next_partial = frames[0].t + self.c.partial_every
         self.stt.start()
@@ -174,7 +183,7 @@ class SpeechPipeline:
             self.ep.complete = False
             self.go_on_wait = None
             return
-        if self.go_on_wait is not None and quiet >= self.go_on_wait:
+        if self.go_on_wait is not None and quiet >= self.go_on_wait - _EPS:
             self.go_on_wait, self.ep.complete = None, True
             return
         if self.checked or quiet < self.ep.c.hangover:
@@ -186,24 +195,24 @@ class SpeechPipeline:
             self.ep.complete = True       # not for us: end it soon
         elif not rest:
             self.ep.complete = heard      # the wake phrase alone
-        elif self.is_complete(rest) and self.may_go_on(rest):
-            wait = self.go_on_pause(len(text.split()))
-            self.ep.complete = quiet >= wait
-            self.go_on_wait = None if self.ep.complete else wait
         else:
-            self.ep.complete = self.is_complete(rest)
+            complete = self.is_complete(rest)
+            if complete and self.may_go_on(rest):
+                wait = self.go_on_pause(len(text.split()))
+                complete = quiet >= wait - _EPS
+                self.go_on_wait = None if complete else wait
+            self.ep.complete = complete
 
     def may_go_on(self, text: str) -> bool:
         """Whether a whole command only puts a cube into the gripper (pick, take), so that
         the speaker may go on with where it goes ("take my cube ... and put it on the B")."""
-        op = self.nlu.domain.intents[self.nlu(text).name].operation
-        return bool(op) and self.nlu.domain.operations[op]["destination"] == "gripper"
+        return self._sides(self.nlu(text).name).get("destination") == "gripper"
 
     def go_on_pause(self, words: int) -> float:
         """The pause after which such a command is over: ``go_on`` of the time the speaker
         takes for a word, between the hangover and ``go_on_max``.  A slow speaker pauses
         longer before "and" (espeak-ng at 140 words a minute for 120-150 ms, as long as the
-        hangover); a fast one is answered as soon as any other command."""
+        hangover); a fast one waits a frame longer than any other command at most."""
         per_word = (self.ep.last_voice - self.speech_start) / max(words, 1)
         return min(self.c.go_on_max, max(self.ep.c.hangover, self.c.go_on * per_word))
 
@@ -224,28 +233,41 @@ class SpeechPipeline:
 
     def may_continue(self, text: str) -> bool:
         """Whether the words look like the start of a longer command: they end in a word no
-        command ends with, or name a cube for an operation that still lacks its place."""
-        if self._last(text) not in self.final_words:
+        command of their intent ends with, or name a cube for an operation that still lacks
+        its place."""
+        last = self._last(text)
+        if last not in self.final_words:
             return True
         u = self.nlu(text)
+        if last in self.inner.get(u.name, ()):
+            return True                   # "place it on": "on" ends only "hold on"
         return bool(u.entities) and any(u.entities["source"].values()) and self._lacks(u)[1]
 
     def is_complete(self, text: str) -> bool:
         """Whether the words so far make a whole command that cannot be going on."""
-        if self._last(text) not in self.final_words:
+        last = self._last(text)
+        if last not in self.final_words:
             return False                  # "put the", "could you": more is coming
         u = self.nlu(text)
         if u.name == UNKNOWN or u.confidence < self.c.complete_confidence:
             return False
+        if last in self.inner[u.name]:
+            return False                  # "place it on": "on" ends only "hold on"
         return not u.entities or not any(self._lacks(u))
 
     def _lacks(self, u: Understood) -> tuple[bool, bool]:
         """Whether a cube command still lacks the cube it takes from the table, and the place
         on the table it puts to."""
-        sides = self.nlu.domain.operations[self.nlu.domain.intents[u.name].operation]
+        sides = self._sides(u.name)
         src, dst = u.entities["source"], u.entities["destination"]
         return (sides["source"] == "table" and not any(src.values()),
                 sides["destination"] == "table" and not any(dst.values()) and "relation" not in u.entities)
+
+    def _sides(self, intent: str) -> dict[str, str]:
+        """Where a cube command's operation takes the cube from and puts it (empty for the
+        other intents)."""
+        op = self.nlu.domain.intents[intent].operation
+        return self.nlu.domain.operations[op] if op else {}
 
     @staticmethod
     def _last(text: str) -> str:
@@ -305,6 +327,9 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     from .wake import make_wake
 
     wake, vad, stt = c["wake"], c["vad"], c["stt"]
+    if not vad["hangover"] <= vad["go_on_max"] < vad["silence"]:
+        raise SpeechError(f"config.vad.go_on_max is {vad['go_on_max']} s; it must be at least the "
+                          f"hangover ({vad['hangover']} s) and less than the silence ({vad['silence']} s)")
     vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
@@ -317,6 +342,5 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
                                              go_on_max=vad["go_on_max"]))
     pipeline.vocab = vocab
     if stt.get("denoise"):
-        from .denoise import Denoiser
         pipeline.denoise = Denoiser(float(stt["denoise"]))
     return pipeline

@@ -109,6 +109,7 @@ class Endpointer:
         self.last_voice = 0.0
         self.voiced = 0.0          # voiced seconds in the current segment
         self.complete = False      # set by the caller from the partial hypothesis
+        self.flowing = True        # with a lag: the audio went on at the frame before
 
     def reset(self) -> None:
         self.active = False
@@ -117,8 +118,10 @@ class Endpointer:
         self.vad.reset()
 
     def __call__(self, frame: Frame, heard: np.ndarray | None = None) -> list[tuple[str, object]]:
-        """``heard``: what the VAD judges instead of the frame's own samples, when the audio
-        lags the judgement (the denoiser's undelayed view, :mod:`.denoise`)."""
+        """``heard``: what the VAD judges instead of the frame's own samples, when those are
+        the audio of the frame before (the denoiser's delay, :mod:`.denoise`); the audio then
+        goes on a frame longer, starts again a frame later after a pause, and the pre-roll
+        starts a frame later, so the recogniser hears the same audio as without the lag."""
         voiced = self.vad(frame.samples if heard is None else heard) >= self.c.threshold
         if not self.active:
             self.history.append((frame, voiced))
@@ -126,7 +129,10 @@ class Endpointer:
             if sum(self.window) * FRAME_S >= self.c.onset:
                 self.active, self.complete = True, False
                 frames = [f for f, _ in self.history]
+                if heard is not None and len(frames) > 1:
+                    frames = frames[1:]        # the same pre-roll of audio as without the lag
                 self.start_t, self.last_voice = frames[0].t, frame.t + FRAME_S
+                self.flowing = True
                 self.voiced = sum(self.window) * FRAME_S
                 self.history.clear()
                 self.window.clear()
@@ -137,8 +143,14 @@ class Endpointer:
             self.last_voice = frame.t + FRAME_S
             self.voiced += FRAME_S
         quiet = frame.t + FRAME_S - self.last_voice
-        if quiet <= self.c.hangover or voiced:
-            out.append(("audio", frame))
+        if heard is None:
+            if quiet <= self.c.hangover or voiced:
+                out.append(("audio", frame))
+        else:                          # the frame's audio is the one before the judgement's
+            flowing = voiced or quiet <= self.c.hangover + FRAME_S
+            if flowing and self.flowing:
+                out.append(("audio", frame))
+            self.flowing = flowing
         limit = self.c.quick_silence if self.complete else self.c.silence
         if quiet >= limit:
             out.append(("end", "silence"))

@@ -92,6 +92,13 @@ class Domain:
             if entity == "letter":
                 self.grammar.slots[name] = {x: [("word", x)] for x in letters}
 
+    def words(self, intent: str) -> set[str]:
+        """The words the templates of ``intent`` can produce, letters aside."""
+        out: set[str] = set()
+        for t in self.intents[intent].templates:
+            out |= words_of(t, self.grammar)
+        return out
+
     def vocabulary(self) -> set[str]:
         """Every word the templates can produce, letters aside."""
         out: set[str] = set()
@@ -102,11 +109,12 @@ class Domain:
             out |= set(phrase.split())
         return out
 
-    def final_words(self) -> set[str]:
-        """Every word a command of the domain can end with (``"<letter>"``: any letter)."""
+    def final_words(self, intent: str | None = None) -> set[str]:
+        """Every word a command of the domain, or of ``intent``, can end with (``"<letter>"``:
+        any letter)."""
         out: set[str] = set()
         for spec in self.intents.values():
-            if spec.unknown:
+            if spec.unknown or intent not in (None, spec.name):
                 continue
             for t in spec.templates:
                 out |= final_words(t, self.grammar)[0]
