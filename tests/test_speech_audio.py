@@ -181,11 +181,6 @@ def test_the_pause_that_ends_a_pick_follows_the_speakers_pace(nlu):
     assert not pipe.may_go_on("put the black A on the white B") and not pipe.may_go_on("yes")
 
 
-def test_a_wait_longer_than_the_silence_is_one_sentence(nlu):
-    with pytest.raises(SpeechError, match=r"config\.vad\.go_on_max is 0\.6 s.*less than the silence"):
-        assemble(merged({"vad": {"go_on_max": 0.6}}), nlu, LETTERS, MicGate(), lambda *a: None)
-
-
 def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
     """"on" ends only "hold on"; "place it on" is the start of "place it on top of the U",
     not "place it there"."""
@@ -202,9 +197,6 @@ def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
         def reset(self):
             pass
 
-    voiced = [0] * 12 + [1] * 10 + [0] * 6 + [1] * 8 + [0] * 30
-    content = [np.array([k, v] + [0] * 478, np.int16) for k, v in enumerate(voiced)]
-
     def heard(lag: bool) -> list[int]:
         ep, out = Endpointer(Marks()), []
         for k in range(1 if lag else 0, len(content)):
@@ -214,7 +206,10 @@ def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
                        [int(data.samples[0])] if kind == "audio" else []
         return out
 
-    assert heard(lag=True) == heard(lag=False) != []
+    for pause in range(2, 9):          # in frames; the hangover keeps 3
+        voiced = [0] * 12 + [1] * 10 + [0] * pause + [1] * 8 + [0] * 30
+        content = [np.array([k, v] + [0] * 478, np.int16) for k, v in enumerate(voiced)]
+        assert heard(lag=True) == heard(lag=False) != [], pause
 
 
 def test_the_vad_hears_each_frame_before_the_denoiser_hands_it_on():

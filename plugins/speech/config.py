@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from .errors import SpeechError
+
 _SECONDS = {"type": "number", "minimum": 0}
 
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -98,3 +100,11 @@ SCHEMA: dict[str, Any] = {
 def merged(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Each section's defaults with the workstation's settings on top."""
     return {k: {**v, **(config.get(k) or {})} for k, v in DEFAULTS.items()}
+
+
+def check(c: dict[str, dict[str, Any]]) -> None:
+    """What the schema cannot say of the merged config ``c``; a SpeechError names the key."""
+    vad = c["vad"]
+    if not vad["hangover"] <= vad["go_on_max"] < vad["silence"]:
+        raise SpeechError(f"config.vad.go_on_max is {vad['go_on_max']} s; it must be at least the "
+                          f"hangover ({vad['hangover']} s) and less than the silence ({vad['silence']} s)")

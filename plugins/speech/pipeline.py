@@ -25,8 +25,8 @@ import numpy as np
 from rosa.engine.messages import Intent, Utterance
 
 from .audio import FRAME, FRAME_S, Frame
+from .config import check
 from .denoise import Denoiser
-from .errors import SpeechError
 from .nlu.understand import UNKNOWN, Understanding, Understood
 from .stt import Recognizer, Transcript
 from .tts import MicGate
@@ -251,7 +251,7 @@ class SpeechPipeline:
         u = self.nlu(text)
         if u.name == UNKNOWN or u.confidence < self.c.complete_confidence:
             return False
-        if last in self.inner[u.name]:
+        if last in self.inner.get(u.name, ()):
             return False                  # "place it on": "on" ends only "hold on"
         return not u.entities or not any(self._lacks(u))
 
@@ -326,10 +326,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     from .vocab import build
     from .wake import make_wake
 
+    check(c)
     wake, vad, stt = c["wake"], c["vad"], c["stt"]
-    if not vad["hangover"] <= vad["go_on_max"] < vad["silence"]:
-        raise SpeechError(f"config.vad.go_on_max is {vad['go_on_max']} s; it must be at least the "
-                          f"hangover ({vad['hangover']} s) and less than the silence ({vad['silence']} s)")
     vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",

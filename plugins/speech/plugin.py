@@ -51,7 +51,7 @@ from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say, Utterance
 
 from .audio import Microphone, WavPlayer, read_wav
-from .config import SCHEMA, merged
+from .config import SCHEMA, check, merged
 from .domain import DEFAULT_DOMAIN, LETTERS, load_domain
 from .errors import SpeechError
 from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
@@ -94,6 +94,7 @@ class SpeechPlugin:
     @hookimpl
     def rosa_configure(self, config: dict[str, Any], context: Any) -> None:
         self.context, self.config, self.c = context, config, merged(config)
+        check(self.c)
         path = context.path(config["domain"]) if "domain" in config else DEFAULT_DOMAIN
         try:
             self.domain = load_domain(path)

@@ -109,7 +109,7 @@ class Endpointer:
         self.last_voice = 0.0
         self.voiced = 0.0          # voiced seconds in the current segment
         self.complete = False      # set by the caller from the partial hypothesis
-        self.flowing = True        # with a lag: the audio went on at the frame before
+        self.kept = True           # with a lag: whether the last frame judged is kept
 
     def reset(self) -> None:
         self.active = False
@@ -120,8 +120,8 @@ class Endpointer:
     def __call__(self, frame: Frame, heard: np.ndarray | None = None) -> list[tuple[str, object]]:
         """``heard``: what the VAD judges instead of the frame's own samples, when those are
         the audio of the frame before (the denoiser's delay, :mod:`.denoise`); the audio then
-        goes on a frame longer, starts again a frame later after a pause, and the pre-roll
-        starts a frame later, so the recogniser hears the same audio as without the lag."""
+        is kept or not as it was judged, a call later, and the pre-roll starts a frame later,
+        so the recogniser hears the same audio as without the lag."""
         voiced = self.vad(frame.samples if heard is None else heard) >= self.c.threshold
         if not self.active:
             self.history.append((frame, voiced))
@@ -132,7 +132,7 @@ class Endpointer:
                 if heard is not None and len(frames) > 1:
                     frames = frames[1:]        # the same pre-roll of audio as without the lag
                 self.start_t, self.last_voice = frames[0].t, frame.t + FRAME_S
-                self.flowing = True
+                self.kept = True
                 self.voiced = sum(self.window) * FRAME_S
                 self.history.clear()
                 self.window.clear()
@@ -146,11 +146,10 @@ class Endpointer:
         if heard is None:
             if quiet <= self.c.hangover or voiced:
                 out.append(("audio", frame))
-        else:                          # the frame's audio is the one before the judgement's
-            flowing = voiced or quiet <= self.c.hangover + FRAME_S
-            if flowing and self.flowing:
+        else:                          # the frame's audio is the one judged at the last call
+            if self.kept:
                 out.append(("audio", frame))
-            self.flowing = flowing
+            self.kept = quiet <= self.c.hangover or voiced
         limit = self.c.quick_silence if self.complete else self.c.silence
         if quiet >= limit:
             out.append(("end", "silence"))
