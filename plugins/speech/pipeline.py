@@ -5,10 +5,10 @@ It is asleep until a segment starts with the wake phrase, then listens for ``lis
 segment is open it publishes the partial transcript every ``partial_every`` seconds
 (``Utterance(final=False)``) so the screen can show the words (5.7.3).  When the voice pauses
 it decodes what it has heard in full and asks whether that is a whole command: a known intent,
-with the cubes and places its operation needs, that does not end in a word no command ends
-with ("put the", "could you").  If so the segment ends after the endpointer's
-``quick_silence``, otherwise only after the longer ``silence``, so that "put the black A ...
-on the B" is not cut but "yes" is answered at once.  A whole command that only puts a cube
+with the cubes and places its operation needs, that does not end in a word no command of
+that intent ends with ("put the", "could you", "place it on").  If so the segment ends after
+the endpointer's ``quick_silence``, otherwise only after the longer ``silence``, so that "put
+the black A ... on the B" is not cut but "yes" is answered at once.  A whole command that only puts a cube
 into the gripper ("take my cube") may still go on with where the cube goes ("... and put it
 on the B"): it ends after a pause measured against the speaker's pace (``go_on``), so a slow
 speaker's pause before "and" does not cut it.  After a command that was not understood the
@@ -67,7 +67,7 @@ class SpeechPipeline:
         self.vocab: Any = None                  # what the recogniser knows (enrolment aligns to it)
         self.final_words = understand.domain.final_words()
         domain = understand.domain
-        # per intent: the words its commands end with, and those they have further in
+        # per intent: the words its commands have inside but never at the end ("on" in place)
         self.inner = {k: domain.words(k) - domain.final_words(k) for k, v in domain.intents.items()
                       if not v.unknown}
         self.voice: Any = None                  # the speaker adaptation asked for
