@@ -143,13 +143,10 @@ class Endpointer:
             self.last_voice = frame.t + FRAME_S
             self.voiced += FRAME_S
         quiet = frame.t + FRAME_S - self.last_voice
-        if heard is None:
-            if quiet <= self.c.hangover or voiced:
-                out.append(("audio", frame))
-        else:                          # the frame's audio is the one judged at the last call
-            if self.kept:
-                out.append(("audio", frame))
-            self.kept = quiet <= self.c.hangover or voiced
+        keep = quiet <= self.c.hangover or voiced
+        if (keep if heard is None else self.kept):  # with a lag, the frame judged last call
+            out.append(("audio", frame))
+        self.kept = keep
         limit = self.c.quick_silence if self.complete else self.c.silence
         if quiet >= limit:
             out.append(("end", "silence"))

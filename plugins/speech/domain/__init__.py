@@ -101,10 +101,7 @@ class Domain:
 
     def vocabulary(self) -> set[str]:
         """Every word the templates can produce, letters aside."""
-        out: set[str] = set()
-        for spec in self.intents.values():
-            for t in spec.templates:
-                out |= words_of(t, self.grammar)
+        out: set[str] = set().union(*(self.words(k) for k in self.intents))
         for phrase in self.wake_phrases:
             out |= set(phrase.split())
         return out
@@ -113,8 +110,8 @@ class Domain:
         """Every word a command of the domain, or of ``intent``, can end with (``"<letter>"``:
         any letter)."""
         out: set[str] = set()
-        for spec in self.intents.values():
-            if spec.unknown or intent not in (None, spec.name):
+        for spec in [self.intents[intent]] if intent else self.intents.values():
+            if spec.unknown:
                 continue
             for t in spec.templates:
                 out |= final_words(t, self.grammar)[0]
