@@ -4,11 +4,14 @@
 
 It builds its own test audio with espeak-ng (cached in a temporary folder): read-out commands
 spanning every intent in 8 voices and 3 speaking rates, clean and with pink noise at 20 dB and
-10 dB SNR; paraphrases whose wordings are not in the domain templates; the wake phrase alone;
+10 dB SNR; paraphrases written to be outside the domain templates (and a second, blind set of
+them, ``speech_paraphrases.json``, that no one tuned on); the wake phrase alone;
 and at least 30 minutes of speech without the wake word (licence texts read aloud) for false
 alarms.  Every set goes through the same pipeline the plugin runs (VAD, wake word, STT, NLU)
 frame by frame; the baseline decodes the same commands with pocketsphinx's general English
-model (no domain knowledge) and the same NLU.
+model (no domain knowledge) and the same NLU.  The commands were drawn once from the domain
+file and are kept in ``speech_commands.json``, beside 330 held-out ones that settings are
+chosen on, so that runs before and after a change of the domain decode the same commands.
 
 Voice adaptation (``rosa-engine speech enrol``): each voice first reads 40 other commands, as a
 person would at WS2's registration, in the same noise; the rows "adapted" decode the test set
@@ -47,7 +50,7 @@ from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.denoise import suppress  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
-from rosa.plugins.speech.nlu.features import tokens  # noqa: E402
+from rosa.plugins.speech.nlu.features import shape, tokens  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end  # noqa: E402
 from rosa.plugins.speech.tts import MicGate  # noqa: E402
@@ -155,6 +158,30 @@ def entity_errors(ref: dict[str, Any], hyp: dict[str, Any]) -> tuple[int, int]:
 
 
 # -- test set -------------------------------------------------------------------------
+COMMANDS = Path(__file__).with_name("speech_commands.json")
+
+
+def stored_commands(name: str = "test") -> list[dict[str, Any]]:
+    """The test commands ("test") or the held-out ones that settings are chosen on
+    ("heldout"): drawn once by :func:`command_items` and kept in ``speech_commands.json``, so
+    that runs before and after a change of the domain file decode the same commands."""
+    import json
+    return json.loads(COMMANDS.read_text(encoding="utf-8"))[name]
+
+
+def make_commands() -> None:
+    """Draw both sets anew from the current domain file (``--make-commands``)."""
+    import json
+    sets = {"test": command_items(330, 2024), "heldout": command_items(330, 99)}
+    about = (f"Commands of benchmarks/speech.py, drawn by command_items(330, seed) from the domain file "
+             f"at git {revision()} (test: seed 2024, heldout: seed 99) and kept, so that runs compare "
+             f"as the domain grows. Make anew from the current domain with: python benchmarks/speech.py "
+             f"--make-commands")
+    parts = [f' "{k}": [\n' + ",\n".join("  " + json.dumps(x) for x in v) + "\n ]" for k, v in sets.items()]
+    COMMANDS.write_text('{"about": ' + json.dumps(about) + ",\n" + ",\n".join(parts) + "\n}\n",
+                        encoding="utf-8")
+
+
 def command_items(n: int, seed: int = 2024) -> list[dict[str, Any]]:
     domain = load_domain()
     nlu = nlu_train.load(domain)
@@ -172,10 +199,21 @@ def command_items(n: int, seed: int = 2024) -> list[dict[str, Any]]:
     return items
 
 
-def paraphrase_items() -> list[dict[str, Any]]:
+def paraphrase_items(which: str = "test") -> list[dict[str, Any]]:
+    """``test``: PARAPHRASES; ``dev``, ``blind``: the sets of ``speech_paraphrases.json`` (dev:
+    what the domain file's wordings were chosen on; blind: never read, never tuned on)."""
+    import json
     domain = load_domain()
+    rows = PARAPHRASES if which == "test" else json.loads(
+        COMMANDS.with_name("speech_paraphrases.json").read_text(encoding="utf-8"))[which]
     return [{"text": t, "intent": k, "entities": _fill(e, k, domain), "voice": VOICES[i % len(VOICES)],
-             "rate": RATES[i % len(RATES)]} for i, (t, k, e) in enumerate(PARAPHRASES)]
+             "rate": RATES[i % len(RATES)]} for i, (t, k, e) in enumerate(rows)]
+
+
+def in_templates(items: list[dict[str, Any]]) -> list[bool]:
+    """Whether each item's words are a sentence the domain file's templates make."""
+    domain = load_domain()
+    return [bool(domain.accepts([shape(w) for w in tokens(it["text"])])) for it in items]
 
 
 def false_alarm_text(minutes: float) -> list[str]:
@@ -343,21 +381,27 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--markdown", action="store_true", help="print a table for RESULTS.md")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--cache", default=str(Path("/tmp") / "rosa-speech-bench"))
+    ap.add_argument("--make-commands", action="store_true",
+                    help="draw the test and held-out commands anew from the domain file, and stop")
     args = ap.parse_args(argv)
     cache = Path(args.cache)
     cache.mkdir(parents=True, exist_ok=True)
+    if args.make_commands:
+        make_commands()
+        return 0
     n_cmd, fa_minutes = (44, 2.0) if args.quick else (330, 31.0)
     t0 = time.time()
-    items = command_items(n_cmd)
+    items = stored_commands("test")[:n_cmd]
     para = paraphrase_items()
+    blind = paraphrase_items("blind")
     fa = [{"text": s, "voice": VOICES[i % len(VOICES)], "rate": RATES[i % len(RATES)], "intent": "",
            "entities": {}} for i, s in enumerate(false_alarm_text(fa_minutes))]
     listen = {"wake": {"required": False}, "tts": {"enabled": False}}
     general = {**listen, "stt": {"model": "general", "nbest": 0}}   # no domain knowledge at all
-    for it in items + para + fa:                 # synthesise once, before the workers read
+    for it in items + para + blind + fa:         # synthesise once, before the workers read
         audio(it["text"], it["voice"], it["rate"], cache)
         audio("hey rosa", it["voice"], it["rate"], cache)
-    texts = enrol_texts({it["text"] for it in items + para})
+    texts = enrol_texts({it["text"] for it in items + para + blind})
     for j, text in enumerate(texts):
         for voice in VOICES:
             audio(text, voice, RATES[j % len(RATES)], cache)
@@ -370,6 +414,8 @@ def main(argv: list[str] | None = None) -> int:
     for cond, snr in adapted_in.items():
         tasks.append((f"adapted {cond}", items, listen, snr, str(cache), False, voice_files[cond]))
         tasks.append((f"para adapted {cond}", para, listen, snr, str(cache), False, voice_files[cond]))
+    tasks.append(("blind adapted 10 dB", blind, listen, 10.0, str(cache), False, voice_files["10 dB"]))
+    tasks.append(("blind 10 dB", blind, listen, 10.0, str(cache), False))
     for cond, snr in CONDITIONS.items():
         tasks.append((f"ours {cond}", items, listen, snr, str(cache), False))
         tasks.append((f"wake grammar {cond}", items, {}, snr, str(cache), True))
@@ -436,6 +482,12 @@ def main(argv: list[str] | None = None) -> int:
     alarms = sum(r["wake"] for run in fa_runs for r in run["results"])
     hours = sum(run["audio"] for run in fa_runs) / 3600
     text_para = np.mean([nlu(p["text"]).name != p["intent"] for p in para])
+    text_blind = np.mean([nlu(p["text"]).name != p["intent"] for p in blind])
+    made = in_templates(para)
+    apart = [it for it, m in zip(para, made) if not m]
+    apart_run = {"results": [r for r, m in zip(runs["para adapted 10 dB"]["results"], made) if not m],
+                 "compute": 1.0, "audio": 1.0}
+    blind_f = {k: figures(blind, runs[f"blind {k}10 dB"])["intent error"] for k in ("", "adapted ")}
     enrolled_s = np.mean([Voice.read(p).frames for p in voice_files["10 dB"].values()]) / 100
     lat10 = [r["latency"] for r in runs["ours 10 dB"]["results"] if r["latency"] is not None]
     silence_s = merged({})["vad"]["silence"]
@@ -455,11 +507,19 @@ def main(argv: list[str] | None = None) -> int:
                                  else f"{f[c]:.3f}" if c == "RTF" else pct(f[c])) for c in cols])
     notes = [f"test set: {len(items)} commands over {len({i['intent'] for i in items})} intents, "
              f"{len(VOICES)} espeak-ng voices ({', '.join(VOICES)}), {RATES} words a minute, pink "
-             f"noise; {len(para)} paraphrases not in the templates; the wake phrase 'hey rosa' "
-             f"once per command",
+             f"noise; {len(para)} paraphrases written to be outside the templates; the wake phrase "
+             f"'hey rosa' once per command",
              f"false alarms: {alarms} in {hours * 60:.1f} min of licence texts read aloud without "
              f"the wake word (half clean, half 20 dB): {alarms / hours:.1f} per hour (target ≤ 1)",
              f"paraphrases as text (NLU alone): intent error {pct(text_para)} (target ≤ 10 %)",
+             f"paraphrases the domain file's templates now make: {sum(made)} of {len(para)}; the other "
+             f"{len(apart)}, adapted at 10 dB: intent error "
+             f"{pct(figures(apart, apart_run)['intent error'])}, as text "
+             f"{pct(np.mean([nlu(p['text']).name != p['intent'] for p in apart]))}",
+             f"blind paraphrases ({len(blind)}, written by another author from the intents' meanings, "
+             f"never read or tuned on; {sum(in_templates(blind))} are sentences of the templates): intent "
+             f"error at 10 dB {pct(blind_f[''])}, adapted {pct(blind_f['adapted '])}, as text "
+             f"{pct(text_blind)}",
              f"latency at 10 dB: {pct(len(waited) / max(len(lat10), 1))} of the commands waited the "
              f"{silence_s:g} s silence because the words so far could go on; the others: p50 "
              f"{ms(np.percentile(quick, 50))}, p95 {ms(np.percentile(quick, 95))}",
