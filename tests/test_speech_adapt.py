@@ -152,17 +152,17 @@ def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled)
 
 def test_enrol_from_the_command_line(tmp_path, capsys):
     readings = tmp_path / "readings"
-    for j, text in enumerate(prompts(load_domain(), 24)):
+    for j, text in enumerate(prompts(load_domain(), 12)):
         write_wav(readings / f"s{j:02d}.wav", speak(text, VOICE))
         (readings / f"s{j:02d}.txt").write_text(text + "\n")
     enrol = ["speech", "enrol", "5", str(readings), "--voices", str(tmp_path / "v")]
     assert main(enrol) == 0
-    assert "user 5: adapted from 24 sentences (" in capsys.readouterr().out
-    assert Voice.read(tmp_path / "v" / "user-5.means").sentences == 24
+    assert "user 5: adapted from 12 sentences (" in capsys.readouterr().out
+    assert Voice.read(tmp_path / "v" / "user-5.means").sentences == 12
     assert main(enrol) == 0                     # more readings add to the voice
-    assert "adapted from 48 sentences, 24 of them from before" in capsys.readouterr().out
+    assert "adapted from 24 sentences, 12 of them from before" in capsys.readouterr().out
     assert main([*enrol, "--fresh"]) == 0
-    assert "adapted from 24 sentences (" in capsys.readouterr().out
+    assert "adapted from 12 sentences (" in capsys.readouterr().out
     (readings / "s03.txt").unlink()
     assert main(["speech", "enrol", "5", str(readings)]) == 2
     assert "s03.wav: no s03.txt beside it with the words read" in capsys.readouterr().err

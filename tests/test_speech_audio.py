@@ -179,6 +179,20 @@ def test_the_pause_that_ends_a_pick_follows_the_speakers_pace(nlu):
     assert pipe.go_on_pause(3) == pytest.approx(0.1)          # the hangover
     assert pipe.may_go_on("take my cube") and pipe.may_go_on("pick up the black A")
     assert not pipe.may_go_on("put the black A on the white B") and not pipe.may_go_on("yes")
+    # no command of the domain goes on with "and" after "please" or "up": such a pick is over
+    assert not pipe.may_go_on("pick up the black A please") and not pipe.may_go_on("pick the A up")
+
+
+def test_a_slow_pick_that_ends_in_please_is_answered_after_the_hangover(nlu):
+    x = speak("pick up the black A please", rate=140)
+    x = x[: int(speech_end(x) * RATE)]
+    said = {}
+    for go_on_max in (0.21, 0.42):          # a longer wait for picks that may go on: no change
+        got = run(nlu, np.concatenate([silence(0.3), x]), wake={"required": False},
+                  vad={"go_on": 1.0, "go_on_max": go_on_max})
+        (name, at), = [(m.name, t) for topic, m, t in got if topic == "intent"]
+        said[go_on_max] = (name, at)
+    assert said[0.21] == said[0.42] and said[0.21][0] == "pick"
 
 
 def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
@@ -187,6 +201,7 @@ def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
     pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
     assert not pipe.is_complete("place it on") and pipe.may_continue("place it on")
     assert pipe.is_complete("place it on the white U") and pipe.is_complete("hold on")
+    assert not pipe.is_complete("put the black A next to")    # "to" ends only pointing phrases
 
 
 def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
@@ -321,3 +336,13 @@ def test_frames_carry_the_clock_time():
 def test_speech_audio_can_be_written(tmp_path):
     path = write_wav(tmp_path / "x.wav", speak("hello"))
     assert len(read_wav(path)) > RATE // 4
+
+
+def test_a_word_without_a_pronunciation_is_named_and_leaves_no_files(tmp_path):
+    from pathlib import Path
+    tiny = Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml"
+    text = tiny.read_text().replace("templates: [yes, yeah, sure]", "templates: [yes, yeah, sure, zorblax]")
+    (tmp_path / "tiny.yaml").write_text(text)
+    with pytest.raises(SpeechError, match="no pronunciation for 'zorblax'"):
+        build(load_domain(tmp_path / "tiny.yaml"), LETTERS, None, tmp_path / "cache")
+    assert not list((tmp_path / "cache").rglob("tmp-*"))

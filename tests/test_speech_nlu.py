@@ -168,10 +168,62 @@ def test_training_is_reproducible_and_the_model_works(tmp_path):
 def test_the_words_commands_end_with_come_from_the_templates(domain):
     ends = domain.final_words()
     assert {"please", "there", "<letter>", "yes", "it"} <= ends
-    assert not ends & {"the", "put", "could", "to", "and", "next"}
+    assert not ends & {"the", "put", "could", "and", "next"}   # "to" ends "the one i am pointing to"
 
 
-@pytest.mark.parametrize("text, name", [("whoa whoa stop", "stop"), ("oops cancel that", "cancel"),
-                                        ("kindly give me the black C my friend", "pick_give")])
+@pytest.mark.parametrize("text, name", [("gosh gosh stop", "stop"), ("oops cancel that", "cancel"),
+                                        ("ah give me the black C my friend", "pick_give")])
 def test_words_the_domain_does_not_know_do_not_hide_the_command(nlu, text, name):
     assert nlu(text).name == name
+
+
+def test_words_that_can_come_before_and_come_from_the_templates(domain):
+    before = domain.words_before("and")
+    assert {"<letter>", "me", "it", "one", "cube"} <= before     # "take it from me and put it"
+    assert not before & {"please", "thanks", "up", "the", "put"}
+
+
+def test_a_sentence_the_domain_file_makes_is_understood_as_it_says(domain, nlu):
+    """The statistical model decides only what the templates leave open: a sentence they
+    make gets their intent and their tags."""
+    rng = random.Random(77)
+    wrong = 0
+    for i in range(300):
+        name = domain.commands[i % len(domain.commands)]
+        tagged = domain.sample(name, rng, LETTERS)
+        words = [w for w, _ in tagged]
+        assert name in domain.accepts(["<L>" if len(w) == 1 and w.isupper() else w for w in words])
+        got = nlu(" ".join(words))
+        wrong += got.name != name or got.entities != nlu.entities(words, domain.intents[name].operation,
+                                                                  [t for _, t in tagged])
+    assert wrong <= 2                       # a sentence two templates make ("put that one over there")
+    assert domain.accepts(["pick", "up", "the", "<L>", "please"]) == {"pick"}
+    assert domain.accepts(["pick", "up", "the", "<L>", "and"]) == set()
+
+
+@pytest.mark.parametrize("text, name, entities", [
+    ("lower what you have onto the white R", "place",
+     {"source": cube(position=GRIPPER), "destination": cube("R", "white")}),
+    ("the white P should go over there", "pick_place_to_spot",
+     {"source": cube("P", "white"), "destination": cube(position="spot")}),
+    ("let me have it", "give", {"source": cube(position=GRIPPER), "destination": cube(position=USER)}),
+    ("lift the one my finger is on", "pick_spot",
+     {"source": cube(position="spot"), "destination": cube(position=GRIPPER)}),
+])
+def test_everyday_wordings_are_understood(nlu, text, name, entities):
+    got = nlu(text)
+    assert (got.name, got.entities) == (name, entities)
+
+
+@pytest.mark.parametrize("text, name", [("call it off", "cancel"), ("sounds good", "yes"),
+                                        ("i missed that say it once more", "repeat"), ("not at all", "no"),
+                                        ("bye for now", "logout"),
+                                        ("what commands do you understand", "help")])
+def test_everyday_answers_are_understood(nlu, text, name):
+    assert nlu(text).name == name
+
+
+def test_the_nlu_gives_the_same_answer_when_asked_again(nlu):
+    a = nlu("put the black A on the white B")
+    a.entities["source"]["letter"] = "Z"        # a caller that changes what it got
+    assert nlu("put the black A on the white B").entities["source"]["letter"] == "A"

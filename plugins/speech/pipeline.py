@@ -70,6 +70,9 @@ class SpeechPipeline:
         # per intent: the words its commands have inside but never at the end ("on" in place)
         self.inner = {k: domain.words(k) - domain.final_words(k) for k, v in domain.intents.items()
                       if not v.unknown}
+        # the words a command can have right before "and" ("take it from me ‖ and put it ..."):
+        # a pick that ends in another ("pick up the A please") cannot be going on
+        self.joins = domain.words_before("and")
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
         self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
@@ -205,8 +208,10 @@ class SpeechPipeline:
 
     def may_go_on(self, text: str) -> bool:
         """Whether a whole command only puts a cube into the gripper (pick, take), so that
-        the speaker may go on with where it goes ("take my cube ... and put it on the B")."""
-        return self._sides(self.nlu(text).name).get("destination") == "gripper"
+        the speaker may go on with where it goes ("take my cube ... and put it on the B"),
+        and its last word can come before that "and"."""
+        return self._last(text) in self.joins and \
+            self._sides(self.nlu(text).name).get("destination") == "gripper"
 
     def go_on_pause(self, words: int) -> float:
         """The pause after which such a command is over: ``go_on`` of the time the speaker

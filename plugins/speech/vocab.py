@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import io
 import random
+import shutil
 import tempfile
 from contextlib import redirect_stdout
 from dataclasses import dataclass
@@ -27,7 +28,7 @@ LETTER_PHONES: dict[str, list[str]] = {
     "S": ["EH S"], "T": ["T IY"], "U": ["Y UW"], "V": ["V IY"], "W": ["D AH B AH L Y UW"],
     "X": ["EH K S"], "Y": ["W AY"], "Z": ["Z IY", "Z EH D"],
 }
-LM_SENTENCES = 30_000
+LM_SENTENCES = 60_000
 # The share of probability the n-gram model keeps for word sequences the templates never make.
 # 0.3 (the earlier setting) left room for "please M up", heard for "please help"; 0.1 cut the
 # intent error on held-out commands at 10 dB from 24 to 19 % (4.5 to 3.9 % with adaptation),
@@ -126,10 +127,12 @@ def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | No
     folder.mkdir(parents=True, exist_ok=True)
     tmp = folder / f"tmp-{random.getrandbits(32):08x}"
     tmp.mkdir()
-    write_dict(pronunciations(words, letters, domain, where), tmp / "domain.dict")
-    (tmp / "domain.jsgf").write_text(domain.jsgf(letters), encoding="utf-8")
-    arpa(lm_corpus(domain, letters, wake), tmp / "domain.arpa")
-    for name in ("domain.dict", "domain.jsgf", "domain.arpa"):   # atomic: another run may race
-        (tmp / name).replace(folder / name)
-    tmp.rmdir()
+    try:
+        write_dict(pronunciations(words, letters, domain, where), tmp / "domain.dict")
+        (tmp / "domain.jsgf").write_text(domain.jsgf(letters), encoding="utf-8")
+        arpa(lm_corpus(domain, letters, wake), tmp / "domain.arpa")
+        for name in ("domain.dict", "domain.jsgf", "domain.arpa"):   # atomic: another run may race
+            (tmp / name).replace(folder / name)
+    finally:                                  # a word without pronunciation leaves nothing behind
+        shutil.rmtree(tmp, ignore_errors=True)
     return voc

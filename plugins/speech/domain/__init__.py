@@ -17,7 +17,18 @@ from rosa.engine.errors import ConfigError, Where
 from rosa.engine.schema import Validator, suggest
 from rosa.engine.yamlfile import line_of, read_yaml
 
-from .templates import Grammar, Node, Tagged, TemplateError, final_words, names, parse, words_of
+from .templates import (
+    Grammar,
+    Node,
+    Tagged,
+    TemplateError,
+    final_words,
+    first_words,
+    names,
+    parse,
+    words_before,
+    words_of,
+)
 
 DOMAIN_DIR = Path(__file__).resolve().parent
 DEFAULT_DOMAIN = DOMAIN_DIR / "cubes.yaml"
@@ -76,6 +87,9 @@ class Domain:
     wake_phrases: list[str]
     digest: str = ""
     extra_words: set[str] = field(default_factory=set)
+    _index: list | None = field(default=None, repr=False, compare=False)
+    _memo: dict = field(default_factory=dict, repr=False, compare=False)
+    _memo_words: list[str] = field(default_factory=list, repr=False, compare=False)
 
     @property
     def commands(self) -> list[str]:
@@ -115,6 +129,41 @@ class Domain:
                 continue
             for t in spec.templates:
                 out |= final_words(t, self.grammar)[0]
+        return out
+
+    def words_before(self, word: str) -> set[str]:
+        """Every word that can come right before ``word`` in a sentence of the domain
+        (``"<letter>"``: any letter)."""
+        return set().union(*(words_before(t, self.grammar, word) for spec in self.intents.values()
+                             for t in spec.templates))
+
+    def tags(self, intent: str, words: list[str]) -> list[str] | None:
+        """The tags of this sentence as the templates of ``intent`` make it (``"<L>"``: any
+        letter), or None if they cannot."""
+        memo = self._memo if self._memo_words == words else {}
+        for t in self.intents[intent].templates:
+            if len(words) in self.grammar.ends(t, words, 0, memo):
+                return self.grammar.derive(t, words, 0, len(words), "", memo)
+        return None
+
+    def accepts(self, words: list[str]) -> set[str]:
+        """The intents whose templates make exactly this sentence (``"<L>"``: any letter)."""
+        if not words:
+            return set()
+        if self._index is None:       # per template: its words, first words and last words
+            def ends(found: set[str]) -> set[str]:
+                return {"<L>" if w == "<letter>" else w for w in found}
+            self._index = [(k, t, words_of(t, self.grammar) | {"<L>"}, ends(first_words(t, self.grammar)[0]),
+                            ends(final_words(t, self.grammar)[0]))
+                           for k, spec in self.intents.items() if not spec.unknown for t in spec.templates]
+        memo: dict = {}
+        self._memo, self._memo_words = memo, list(words)    # for tags() of the same words
+        have = set(words)
+        out: set[str] = set()
+        for name, t, vocabulary, first, last in self._index:
+            if name not in out and words[0] in first and words[-1] in last and have <= vocabulary \
+                    and len(words) in self.grammar.ends(t, words, 0, memo):
+                out.add(name)
         return out
 
     def jsgf(self, letters: list[str], wake: str | None = None, unknown: bool = False) -> str:

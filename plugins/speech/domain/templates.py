@@ -137,6 +137,91 @@ class Grammar:
             return f"<r_{node[1]}>"
         return f"<s_{node[1]}>"
 
+    def ends(self, node: Node, words: list[str], i: int, memo: dict) -> set[int]:
+        """Where a sentence of the node that begins at ``words[i]`` can end (indices after its
+        last word); ``"<L>"`` in ``words`` is any letter.  ``memo`` is shared by all the
+        calls for one list of words."""
+        key = (id(node), i)
+        if key in memo:
+            return memo[key]
+        kind = node[0]
+        out: set[int] = set()
+        if kind == "word":
+            if i < len(words) and words[i] == node[1]:
+                out = {i + 1}
+        elif kind == "seq":
+            out = {i}
+            for child in node[1]:
+                out = set().union(*(self.ends(child, words, j, memo) for j in out))
+                if not out:
+                    break
+        elif kind == "opt":
+            out = {i} | self.ends(node[1], words, i, memo)
+        else:
+            if kind == "alt":
+                alts = node[1]
+            elif kind == "ref":
+                alts = self.rules[node[1]]
+            elif self.entity[node[1]] == "letter":
+                alts = [("word", "<L>")]
+            else:
+                alts = [p for ps in self.slots[node[1]].values() for p in ps]
+            for child in alts:
+                out |= self.ends(child, words, i, memo)
+        memo[key] = out
+        return out
+
+    def derive(self, node: Node, words: list[str], i: int, j: int, role: str, memo: dict) -> list[str] | None:
+        """The tags of ``words[i:j]`` as one sentence of the node makes them (as
+        :meth:`sample` tags them), or None if it cannot make them; the first way found wins.
+        ``memo`` is shared with :meth:`ends` for one list of words."""
+        key = ("d", id(node), i, j, role)
+        if key in memo:
+            return memo[key]
+        kind = node[0]
+        out: list[str] | None = None
+        if kind == "word":
+            out = [""] if j == i + 1 and words[i] == node[1] else None
+        elif kind == "seq":
+            out = self._derive_seq(node[1], 0, words, i, j, role, memo)
+        elif kind == "opt":
+            out = [] if i == j else self.derive(node[1], words, i, j, role, memo)
+        elif kind in ("alt", "ref"):
+            alts, inner = (node[1], role) if kind == "alt" else (self.rules[node[1]], node[2] or role)
+            for child in alts:
+                if j in self.ends(child, words, i, memo):
+                    out = self.derive(child, words, i, j, inner, memo)
+                    if out is not None:
+                        break
+        else:
+            suffix = self.entity[node[1]]
+            tag = f"{role}.{suffix}" if role else ""
+            if suffix == "letter":
+                out = [tag] if j == i + 1 and words[i] == "<L>" else None
+            else:
+                for child in (p for ps in self.slots[node[1]].values() for p in ps):
+                    if j in self.ends(child, words, i, memo):
+                        inner = self.derive(child, words, i, j, role, memo)
+                        if inner is not None:
+                            out = [t or tag for t in inner]
+                            break
+        memo[key] = out
+        return out
+
+    def _derive_seq(self, children: list[Node], k: int, words: list[str], i: int, j: int, role: str,
+                    memo: dict) -> list[str] | None:
+        if k == len(children):
+            return [] if i == j else None
+        for m in sorted(self.ends(children[k], words, i, memo)):
+            if m > j:
+                break
+            rest = self._derive_seq(children, k + 1, words, m, j, role, memo)
+            if rest is not None:
+                head = self.derive(children[k], words, i, m, role, memo)
+                if head is not None:
+                    return head + rest
+        return None
+
     def jsgf_rules(self, letters: list[str]) -> list[str]:
         out = []
         for name, alts in sorted(self.rules.items()):
@@ -199,6 +284,56 @@ def final_words(node: Node, grammar: Grammar) -> tuple[set[str], bool]:
     if grammar.entity[node[1]] == "letter":
         return {"<letter>"}, False
     return final_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar)
+
+
+def first_words(node: Node, grammar: Grammar) -> tuple[set[str], bool]:
+    """The words a node can begin with, and whether it can be empty (as :func:`final_words`)."""
+    kind = node[0]
+    if kind == "seq":
+        starts: set[str] = set()
+        for c in node[1]:
+            e, z = first_words(c, grammar)
+            starts |= e
+            if not z:
+                return starts, False
+        return starts, True
+    if kind == "alt":
+        starts, empty = set(), False
+        for c in node[1]:
+            e, z = first_words(c, grammar)
+            starts, empty = starts | e, empty or z
+        return starts, empty
+    if kind == "opt":
+        return first_words(node[1], grammar)[0], True
+    if kind == "word":
+        return {node[1]}, False
+    if kind == "ref":
+        return first_words(("alt", grammar.rules[node[1]]), grammar)
+    if grammar.entity[node[1]] == "letter":
+        return {"<letter>"}, False
+    return first_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar)
+
+
+def words_before(node: Node, grammar: Grammar, word: str) -> set[str]:
+    """The words that can come right before ``word`` in a sentence of the node
+    (``"<letter>"``: any letter)."""
+    kind = node[0]
+    if kind == "seq":
+        out: set[str] = set()
+        for i, c in enumerate(node[1]):
+            out |= words_before(c, grammar, word)
+            if i and word in first_words(c, grammar)[0]:
+                out |= final_words(("seq", node[1][:i]), grammar)[0]
+        return out
+    if kind == "alt":
+        return set().union(*(words_before(c, grammar, word) for c in node[1]))
+    if kind == "opt":
+        return words_before(node[1], grammar, word)
+    if kind == "ref":
+        return words_before(("alt", grammar.rules[node[1]]), grammar, word)
+    if kind == "word" or grammar.entity[node[1]] == "letter":
+        return set()
+    return words_before(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar, word)
 
 
 def as_text(tagged: Any) -> str:

@@ -3,9 +3,12 @@
 The intent model scores the domain's intents; the scores of the cube intents that share an
 operation are added up, so the operation (pick, place, pick_place, ...) is decided first.
 The tag model marks each word as a source, destination or relative letter, colour, "spot" or
-"gripper".  The entities are assembled from the tags, the operation's implicit sides are
-filled in (picking ends in the gripper, giving with the user), and the intent's name follows
-from the operation and which sides are pointed at, so name and entities always agree.
+"gripper".  A sentence the domain file's templates make (``Domain.accepts``) is understood as
+they say: its intent is one of theirs, and its tags are theirs (``Domain.tags``); the models
+decide only what the templates leave open, and everything about other sentences.  The
+entities are assembled from the tags, the operation's implicit sides are filled in (picking
+ends in the gripper, giving with the user), and the intent's name follows from the operation
+and which sides are pointed at, so name and entities always agree.
 
 Entities of a cube command::
 
@@ -23,16 +26,18 @@ as a letter that name none are listed under ``"unknown"``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import copy
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER
 
 from ..domain import Domain
-from .features import OOV, sentence_features, token_features, tokens
+from .features import OOV, sentence_features, shape, token_features, tokens
 from .softmax import SoftmaxModel
 
 UNKNOWN = "unknown"
+_RECENT = 64                     # texts whose results are kept
 _SIDE_POSITION = {"gripper": list(IN_GRIPPER), "user": list(WITH_USER)}
 
 
@@ -57,6 +62,7 @@ class Understanding:
         self.intents = intents
         self.tags = tags
         self.min_confidence = min_confidence
+        self.recent: dict[str, Understood] = {}    # the pipeline asks again at each pause
         self.group = {n: (s.operation or n) for n, s in domain.intents.items()}
         self.variants = {(s.operation, s.pointing): n for n, s in domain.intents.items() if s.operation}
         self.letter_of = {w: x for x, ws in domain.letter_names.items() for w in ws}
@@ -70,6 +76,14 @@ class Understanding:
                             self.colors[p[1]] = value
 
     def __call__(self, text: str) -> Understood:
+        if text not in self.recent:
+            if len(self.recent) >= _RECENT:
+                del self.recent[next(iter(self.recent))]
+            self.recent[text] = self.understand(text)
+        u = self.recent[text]
+        return replace(u, entities=copy.deepcopy(u.entities))    # the caller's own to change
+
+    def understand(self, text: str) -> Understood:
         words = tokens(text)
         if not words:
             return Understood(UNKNOWN, 0.0, {}, text)
@@ -78,14 +92,25 @@ class Understanding:
         for label, prob in zip(self.intents.labels, p):
             g = self.group.get(label, label)
             groups[g] = groups.get(g, 0.0) + float(prob)
-        best = max(groups, key=groups.__getitem__)
-        conf = groups[best]
+        shaped = [shape(w) for w in words]
+        accepted = self.domain.accepts(shaped)
+        said = {self.group[k] for k in accepted}
+        tags = None
+        if said:                 # a sentence of the domain file: its intent and its tags
+            best = max(said, key=groups.__getitem__)
+            conf = groups[best] / sum(groups[g] for g in said)
+            prob = dict(zip(self.intents.labels, p))
+            tags = self.domain.tags(max((k for k in accepted if self.group[k] == best),
+                                        key=lambda k: prob.get(k, 0.0)), shaped)
+        else:
+            best = max(groups, key=groups.__getitem__)
+            conf = groups[best]
         if best == UNKNOWN or conf < self.min_confidence:
             known = max((v for k, v in groups.items() if k != UNKNOWN), default=0.0)
             return Understood(UNKNOWN, round(min(known, 1 - groups.get(UNKNOWN, 0.0)), 3), {}, text)
         if best not in self.domain.operations:
             return Understood(best, round(conf, 3), {}, text)
-        entities = self.entities(words, best)
+        entities = self.entities(words, best, tags)
         pointing = {(False, False): "none", (True, False): "source", (False, True): "destination",
                     (True, True): "both"}[(entities["source"]["position"] == SPOT,
                                            entities["destination"]["position"] == SPOT)]
