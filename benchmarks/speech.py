@@ -377,7 +377,8 @@ def by_voice(items: list[dict[str, Any]], run: dict[str, Any]) -> list[tuple[str
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="a small set: 44 commands, 2 minutes of false-alarm speech")
+    ap.add_argument("--quick", action="store_true",
+                    help="a small set: 44 commands, 2 minutes of false-alarm speech")
     ap.add_argument("--markdown", action="store_true", help="print a table for RESULTS.md")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--cache", default=str(Path("/tmp") / "rosa-speech-bench"))
