@@ -260,58 +260,39 @@ def words_of(node: Node, grammar: Grammar, seen: set[str] | None = None) -> set[
 def final_words(node: Node, grammar: Grammar) -> tuple[set[str], bool]:
     """The words a node can end with, and whether it can be empty; ``"<letter>"`` stands
     for any letter."""
-    kind = node[0]
-    if kind == "word":
-        return {node[1]}, False
-    if kind == "alt":
-        ends, empty = set(), False
-        for c in node[1]:
-            e, z = final_words(c, grammar)
-            ends, empty = ends | e, empty or z
-        return ends, empty
-    if kind == "opt":
-        return final_words(node[1], grammar)[0], True
-    if kind == "seq":
-        ends: set[str] = set()
-        for c in reversed(node[1]):
-            e, z = final_words(c, grammar)
-            ends |= e
-            if not z:
-                return ends, False
-        return ends, True
-    if kind == "ref":
-        return final_words(("alt", grammar.rules[node[1]]), grammar)
-    if grammar.entity[node[1]] == "letter":
-        return {"<letter>"}, False
-    return final_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar)
+    return _edge_words(node, grammar, last=True)
 
 
 def first_words(node: Node, grammar: Grammar) -> tuple[set[str], bool]:
     """The words a node can begin with, and whether it can be empty (as :func:`final_words`)."""
+    return _edge_words(node, grammar, last=False)
+
+
+def _edge_words(node: Node, grammar: Grammar, last: bool) -> tuple[set[str], bool]:
     kind = node[0]
-    if kind == "seq":
-        starts: set[str] = set()
-        for c in node[1]:
-            e, z = first_words(c, grammar)
-            starts |= e
-            if not z:
-                return starts, False
-        return starts, True
-    if kind == "alt":
-        starts, empty = set(), False
-        for c in node[1]:
-            e, z = first_words(c, grammar)
-            starts, empty = starts | e, empty or z
-        return starts, empty
-    if kind == "opt":
-        return first_words(node[1], grammar)[0], True
     if kind == "word":
         return {node[1]}, False
+    if kind == "alt":
+        words, empty = set(), False
+        for c in node[1]:
+            e, z = _edge_words(c, grammar, last)
+            words, empty = words | e, empty or z
+        return words, empty
+    if kind == "opt":
+        return _edge_words(node[1], grammar, last)[0], True
+    if kind == "seq":
+        words = set()
+        for c in (reversed(node[1]) if last else node[1]):
+            e, z = _edge_words(c, grammar, last)
+            words |= e
+            if not z:
+                return words, False
+        return words, True
     if kind == "ref":
-        return first_words(("alt", grammar.rules[node[1]]), grammar)
+        return _edge_words(("alt", grammar.rules[node[1]]), grammar, last)
     if grammar.entity[node[1]] == "letter":
         return {"<letter>"}, False
-    return first_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar)
+    return _edge_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar, last)
 
 
 def words_before(node: Node, grammar: Grammar, word: str) -> set[str]:
