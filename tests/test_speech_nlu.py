@@ -199,6 +199,10 @@ def test_a_sentence_the_domain_file_makes_is_understood_as_it_says(domain, nlu):
     assert wrong <= 2                       # a sentence two templates make ("put that one over there")
     assert domain.accepts(["pick", "up", "the", "<L>", "please"]) == {"pick"}
     assert domain.accepts(["pick", "up", "the", "<L>", "and"]) == set()
+    words, memo = ["pick", "up", "the", "<L>"], {}
+    assert domain.accepts(words, memo) == {"pick"}
+    domain.tags("pick", words, memo).append("changed by the caller")
+    assert domain.tags("pick", words, memo) == ["", "", "", "source.letter"]
 
 
 @pytest.mark.parametrize("text, name, entities", [

@@ -88,8 +88,6 @@ class Domain:
     digest: str = ""
     extra_words: set[str] = field(default_factory=set)
     _index: list | None = field(default=None, repr=False, compare=False)
-    _memo: dict = field(default_factory=dict, repr=False, compare=False)
-    _memo_words: list[str] = field(default_factory=list, repr=False, compare=False)
 
     @property
     def commands(self) -> list[str]:
@@ -137,17 +135,20 @@ class Domain:
         return set().union(*(words_before(t, self.grammar, word) for spec in self.intents.values()
                              for t in spec.templates))
 
-    def tags(self, intent: str, words: list[str]) -> list[str] | None:
+    def tags(self, intent: str, words: list[str], memo: dict | None = None) -> list[str] | None:
         """The tags of this sentence as the templates of ``intent`` make it (``"<L>"``: any
-        letter), or None if they cannot."""
-        memo = self._memo if self._memo_words == words else {}
+        letter), or None if they cannot.  ``memo``: the one :meth:`accepts` was given for the
+        same words, so that they are not parsed twice."""
+        memo = {} if memo is None else memo
         for t in self.intents[intent].templates:
             if len(words) in self.grammar.ends(t, words, 0, memo):
-                return self.grammar.derive(t, words, 0, len(words), "", memo)
+                found = self.grammar.derive(t, words, 0, len(words), "", memo)
+                return None if found is None else list(found)
         return None
 
-    def accepts(self, words: list[str]) -> set[str]:
-        """The intents whose templates make exactly this sentence (``"<L>"``: any letter)."""
+    def accepts(self, words: list[str], memo: dict | None = None) -> set[str]:
+        """The intents whose templates make exactly this sentence (``"<L>"``: any letter).
+        ``memo`` keeps what was parsed, for :meth:`tags` of the same words."""
         if not words:
             return set()
         if self._index is None:       # per template: its words, first words and last words
@@ -156,8 +157,7 @@ class Domain:
             self._index = [(k, t, words_of(t, self.grammar) | {"<L>"}, ends(first_words(t, self.grammar)[0]),
                             ends(final_words(t, self.grammar)[0]))
                            for k, spec in self.intents.items() if not spec.unknown for t in spec.templates]
-        memo: dict = {}
-        self._memo, self._memo_words = memo, list(words)    # for tags() of the same words
+        memo = {} if memo is None else memo
         have = set(words)
         out: set[str] = set()
         for name, t, vocabulary, first, last in self._index:

@@ -93,15 +93,17 @@ class Understanding:
             g = self.group.get(label, label)
             groups[g] = groups.get(g, 0.0) + float(prob)
         shaped = [shape(w) for w in words]
-        accepted = self.domain.accepts(shaped)
+        memo: dict = {}
+        accepted = self.domain.accepts(shaped, memo)
         said = {self.group[k] for k in accepted}
         tags = None
         if said:                 # a sentence of the domain file: its intent and its tags
             best = max(said, key=groups.__getitem__)
-            conf = groups[best] / sum(groups[g] for g in said)
+            total = sum(groups[g] for g in said)
+            conf = groups[best] / total if total > 0 else 1.0
             prob = dict(zip(self.intents.labels, p))
             tags = self.domain.tags(max((k for k in accepted if self.group[k] == best),
-                                        key=lambda k: prob.get(k, 0.0)), shaped)
+                                        key=lambda k: prob.get(k, 0.0)), shaped, memo)
         else:
             best = max(groups, key=groups.__getitem__)
             conf = groups[best]
