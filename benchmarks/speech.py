@@ -482,7 +482,8 @@ def main(argv: list[str] | None = None) -> int:
     fa_runs = [runs["fa 1"], runs["fa 2"]]
     alarms = sum(r["wake"] for run in fa_runs for r in run["results"])
     hours = sum(run["audio"] for run in fa_runs) / 3600
-    text_para = np.mean([nlu(p["text"]).name != p["intent"] for p in para])
+    text_wrong = [nlu(p["text"]).name != p["intent"] for p in para]
+    text_para = np.mean(text_wrong)
     text_blind = np.mean([nlu(p["text"]).name != p["intent"] for p in blind])
     made = in_templates(para)
     apart = [it for it, m in zip(para, made) if not m]
@@ -516,7 +517,7 @@ def main(argv: list[str] | None = None) -> int:
              f"paraphrases the domain file's templates now make: {sum(made)} of {len(para)}; the other "
              f"{len(apart)}, adapted at 10 dB: intent error "
              f"{pct(figures(apart, apart_run)['intent error'])}, as text "
-             f"{pct(np.mean([nlu(p['text']).name != p['intent'] for p in apart]))}",
+             f"{pct(np.mean([w for w, m in zip(text_wrong, made) if not m]))}",
              f"blind paraphrases ({len(blind)}, written by another author from the intents' meanings, "
              f"never read or tuned on; {sum(in_templates(blind))} are sentences of the templates): intent "
              f"error at 10 dB {pct(blind_f[''])}, adapted {pct(blind_f['adapted '])}, as text "

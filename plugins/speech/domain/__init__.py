@@ -130,10 +130,10 @@ class Domain:
         return out
 
     def words_before(self, word: str) -> set[str]:
-        """Every word that can come right before ``word`` in a sentence of the domain
-        (``"<letter>"``: any letter)."""
+        """Every word that can come right before ``word`` in a command or answer of the
+        domain (``"<letter>"``: any letter)."""
         return set().union(*(words_before(t, self.grammar, word) for spec in self.intents.values()
-                             for t in spec.templates))
+                             if not spec.unknown for t in spec.templates))
 
     def tags(self, intent: str, words: list[str], memo: dict | None = None) -> list[str] | None:
         """The tags of this sentence as the templates of ``intent`` make it (``"<L>"``: any

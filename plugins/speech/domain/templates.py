@@ -137,6 +137,10 @@ class Grammar:
             return f"<r_{node[1]}>"
         return f"<s_{node[1]}>"
 
+    def phrases(self, slot: str) -> list[Node]:
+        """Every phrase of a slot, whatever value it gives."""
+        return [p for ps in self.slots[slot].values() for p in ps]
+
     def ends(self, node: Node, words: list[str], i: int, memo: dict) -> set[int]:
         """Where a sentence of the node that begins at ``words[i]`` can end (indices after its
         last word); ``"<L>"`` in ``words`` is any letter.  ``memo`` is shared by all the
@@ -165,7 +169,7 @@ class Grammar:
             elif self.entity[node[1]] == "letter":
                 alts = [("word", "<L>")]
             else:
-                alts = [p for ps in self.slots[node[1]].values() for p in ps]
+                alts = self.phrases(node[1])
             for child in alts:
                 out |= self.ends(child, words, i, memo)
         memo[key] = out
@@ -199,7 +203,7 @@ class Grammar:
             if suffix == "letter":
                 out = [tag] if j == i + 1 and words[i] == "<L>" else None
             else:
-                for child in (p for ps in self.slots[node[1]].values() for p in ps):
+                for child in self.phrases(node[1]):
                     if j in self.ends(child, words, i, memo):
                         inner = self.derive(child, words, i, j, role, memo)
                         if inner is not None:
@@ -253,8 +257,7 @@ def words_of(node: Node, grammar: Grammar, seen: set[str] | None = None) -> set[
         return set().union(*(words_of(a, grammar, seen) for a in grammar.rules[node[1]]))
     if grammar.entity[node[1]] == "letter":
         return set()
-    return set().union(*(words_of(p, grammar, seen) for ps in grammar.slots[node[1]].values()
-                         for p in ps))
+    return set().union(*(words_of(p, grammar, seen) for p in grammar.phrases(node[1])))
 
 
 def final_words(node: Node, grammar: Grammar) -> tuple[set[str], bool]:
@@ -292,7 +295,7 @@ def _edge_words(node: Node, grammar: Grammar, last: bool) -> tuple[set[str], boo
         return _edge_words(("alt", grammar.rules[node[1]]), grammar, last)
     if grammar.entity[node[1]] == "letter":
         return {"<letter>"}, False
-    return _edge_words(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar, last)
+    return _edge_words(("alt", grammar.phrases(node[1])), grammar, last)
 
 
 def words_before(node: Node, grammar: Grammar, word: str) -> set[str]:
@@ -314,7 +317,7 @@ def words_before(node: Node, grammar: Grammar, word: str) -> set[str]:
         return words_before(("alt", grammar.rules[node[1]]), grammar, word)
     if kind == "word" or grammar.entity[node[1]] == "letter":
         return set()
-    return words_before(("alt", [p for ps in grammar.slots[node[1]].values() for p in ps]), grammar, word)
+    return words_before(("alt", grammar.phrases(node[1])), grammar, word)
 
 
 def as_text(tagged: Any) -> str:
