@@ -165,6 +165,34 @@ def test_training_is_reproducible_and_the_model_works(tmp_path):
     assert model("yeah").name == "yes"
 
 
+def test_weights_say_how_often_a_wording_is_generated_not_what_is_accepted(tmp_path):
+    weighted = tmp_path / "weighted.yaml"
+    weighted.write_text((FIXTURES / "tiny.yaml").read_text()
+                        .replace('"(pick up | grab) <source:desc>"',
+                                 '"(pick up | /0.25/ grab) <source:desc>"')
+                        .replace("templates: [yes, yeah, sure]", "templates: [yes, /0.1/ yeah, sure]"))
+    tiny = load_domain(weighted)
+    rng = random.Random(3)
+    picks = [tiny.sample("pick", rng, ["A", "B"])[0][0] for _ in range(2000)]
+    assert 0.15 < picks.count("grab") / len(picks) < 0.25          # 0.25 against 1: a fifth
+    answers = [tiny.sample("yes", rng, ["A"])[0][0] for _ in range(2100)]
+    assert answers.count("yeah") < answers.count("yes") / 5
+    plain = [tiny.sample("pick", rng, ["A"], weighted=False)[0][0] for _ in range(2000)]
+    assert 0.4 < plain.count("grab") / len(plain) < 0.6               # the NLU learns both alike
+    assert tiny.accepts(["grab", "the", "<L>"]) == {"pick"} and tiny.accepts(["yeah"]) == {"yes"}
+    assert "/0.25/ grab" in tiny.jsgf(["A", "B"])                     # JSGF's own weight syntax
+
+
+def test_a_bad_weight_names_the_file_line_and_path(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((FIXTURES / "tiny.yaml").read_text().replace("templates: [yes, yeah, sure]",
+                                                                "templates: [yes, yeah, /lots/ sure]"))
+    with pytest.raises(ConfigError) as err:
+        load_domain(bad)
+    assert "bad.yaml:" in str(err.value) and "intents.yes.templates[2]" in str(err.value)
+    assert "the weight /lots/ is not a positive number" in str(err.value)
+
+
 def test_the_words_commands_end_with_come_from_the_templates(domain):
     ends = domain.final_words()
     assert {"please", "there", "<letter>", "yes", "it"} <= ends

@@ -90,10 +90,11 @@ class Voice:
 
 def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
     """``n`` commands of the domain, every intent in turn, for a person to read out; letters
-    are capitals (the letter names, not the article)."""
+    are capitals (the letter names, not the article).  Every wording is as likely as the
+    others, whatever the domain file's weights: rare words are sounds to learn too."""
     rng = random.Random(seed)
     names = [k for k, v in domain.intents.items() if not v.unknown]
-    return [" ".join(w for w, _ in domain.sample(names[i % len(names)], rng, letters))
+    return [" ".join(w for w, _ in domain.sample(names[i % len(names)], rng, letters, weighted=False))
             for i in range(n)]
 
 

@@ -26,6 +26,7 @@ from .templates import (
     first_words,
     names,
     parse,
+    pick,
     words_before,
     words_of,
 )
@@ -94,10 +95,12 @@ class Domain:
         """The cube operations' intent names (the 14 of the paper, 5.7.4)."""
         return [n for n, i in self.intents.items() if i.operation]
 
-    def sample(self, intent: str, rng: random.Random, letters: list[str]) -> Tagged:
-        """One sentence of ``intent``, its letter slots drawn from ``letters``."""
+    def sample(self, intent: str, rng: random.Random, letters: list[str], weighted: bool = True) -> Tagged:
+        """One sentence of ``intent``, its letter slots drawn from ``letters``; ``weighted``:
+        its wordings as often as the domain file's weights say, else all alike."""
         self._letters(letters)
-        return self.grammar.sample(rng.choice(self.intents[intent].templates), rng)
+        template = pick(self.intents[intent].templates, rng, weighted=weighted)
+        return self.grammar.sample(template, rng, "", weighted)
 
     def _letters(self, letters: list[str]) -> None:
         for name, entity in self.grammar.entity.items():

@@ -5,6 +5,10 @@ A template is a JSGF-like string: ``word``, ``(a | b)``, ``[optional]``, ``<rule
 is a list of ``(word, tag)``: the tag is ``role.entity`` for a slot's words (``source.letter``,
 ``destination.spot``) and ``""`` for the rest.  The same parsed templates become the speech
 recogniser's grammar, so the two can never disagree.
+
+An alternative, or an item of a list of templates, rule alternatives or slot phrases, may
+begin with a JSGF weight, ``/0.3/``: how often a weighted sample picks it against the others
+(1 when left out).  Weights change how often a wording is generated, never what is accepted.
 """
 
 from __future__ import annotations
@@ -14,10 +18,11 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-Node = tuple  # ("seq", [..]) ("alt", [..]) ("opt", n) ("word", w) ("ref", name, role) ("slot", name)
+Node = tuple  # ("seq", [..]) ("alt", [..]) ("alt", [..], weights) ("opt", n) ("word", w)
+#               ("ref", name, role) ("slot", name)
 Tagged = list[tuple[str, str]]
 
-_TOKEN = re.compile(r"\s*(<[^<>\s]+>|\{[^{}\s]+\}|[()\[\]|]|[^\s()\[\]|<>{}]+)")
+_TOKEN = re.compile(r"\s*(/[^/\s]*/|<[^<>\s]+>|\{[^{}\s]+\}|[()\[\]|]|[^\s()\[\]|<>{}/]+)")
 ROLES = ("source", "destination", "relative")
 
 
@@ -43,19 +48,56 @@ def parse(text: str) -> Node:
 
 
 def _alternatives(tokens: list[str], i: int, text: str) -> tuple[Node, int]:
-    options = []
-    seq, i = _sequence(tokens, i, text)
-    options.append(seq)
-    while i < len(tokens) and tokens[i] == "|":
-        seq, i = _sequence(tokens, i + 1, text)
+    options, weights = [], []
+    while True:
+        weight, i = _weight(tokens, i, text)
+        seq, i = _sequence(tokens, i, text)
         options.append(seq)
+        weights.append(weight)
+        if i >= len(tokens) or tokens[i] != "|":
+            break
+        i += 1
+    if any(w != 1.0 for w in weights):     # a lone weighted item: an alternative of one
+        return ("alt", options, tuple(weights)), i
     return (options[0] if len(options) == 1 else ("alt", options)), i
+
+
+def _weight(tokens: list[str], i: int, text: str) -> tuple[float, int]:
+    if i >= len(tokens) or not tokens[i].startswith("/"):
+        return 1.0, i
+    try:
+        weight = float(tokens[i][1:-1])
+    except ValueError:
+        weight = -1.0
+    if not weight > 0 or weight == float("inf"):
+        raise TemplateError(f"the weight {tokens[i]} is not a positive number in {text!r}")
+    return weight, i + 1
+
+
+def weight(node: Node) -> float:
+    """The weight a list item (a template, a rule alternative, a slot phrase) was given."""
+    return node[2][0] if node[0] == "alt" and len(node) > 2 and len(node[1]) == 1 else 1.0
+
+
+def pick(nodes: list[Node], rng: random.Random, weights: tuple[float, ...] | None = None,
+         weighted: bool = True) -> Node:
+    """One of ``nodes``, by ``weights``, or by the items' own (:func:`weight`); all alike
+    when not ``weighted``."""
+    if len(nodes) == 1:                     # a lone weighted item: no draw
+        return nodes[0]
+    if weights is None:
+        weights = tuple(weight(n) if weighted else 1.0 for n in nodes)
+    if all(w == 1.0 for w in weights):      # the same draws as before weights existed
+        return rng.choice(nodes)
+    return rng.choices(nodes, weights)[0]
 
 
 def _sequence(tokens: list[str], i: int, text: str) -> tuple[Node, int]:
     items: list[Node] = []
     while i < len(tokens) and tokens[i] not in ("|", ")", "]"):
         tok = tokens[i]
+        if tok.startswith("/"):
+            raise TemplateError(f"a weight {tok} must begin an alternative, in {text!r}")
         if tok in ("(", "["):
             inner, i = _alternatives(tokens, i + 1, text)
             close = ")" if tok == "(" else "]"
@@ -102,21 +144,25 @@ class Grammar:
     slots: dict[str, dict[str, list[Node]]]    # slot -> {value: phrases}
     entity: dict[str, str]                     # slot -> tag suffix: letter, color, spot, ...
 
-    def sample(self, node: Node, rng: random.Random, role: str = "") -> Tagged:
+    def sample(self, node: Node, rng: random.Random, role: str = "", weighted: bool = True) -> Tagged:
+        """One tagged sentence of the node; ``weighted``: by the alternatives' weights, else
+        each alternative as often as the others."""
         kind = node[0]
         if kind == "word":
             return [(node[1], "")]
         if kind == "seq":
-            return [t for child in node[1] for t in self.sample(child, rng, role)]
+            return [t for child in node[1] for t in self.sample(child, rng, role, weighted)]
         if kind == "alt":
-            return self.sample(rng.choice(node[1]), rng, role)
+            weights = node[2] if weighted and len(node) > 2 else (1.0,) * len(node[1])
+            return self.sample(pick(node[1], rng, weights), rng, role, weighted)
         if kind == "opt":
-            return self.sample(node[1], rng, role) if rng.random() < 0.5 else []
+            return self.sample(node[1], rng, role, weighted) if rng.random() < 0.5 else []
         if kind == "ref":
-            return self.sample(rng.choice(self.rules[node[1]]), rng, node[2] or role)
+            rule = pick(self.rules[node[1]], rng, weighted=weighted)
+            return self.sample(rule, rng, node[2] or role, weighted)
         values = self.slots[node[1]]
         value = rng.choice(sorted(values))
-        words = self.sample(rng.choice(values[value]), rng, role)
+        words = self.sample(pick(values[value], rng, weighted=weighted), rng, role, weighted)
         suffix = self.entity[node[1]]
         tag = f"{role}.{suffix}" if role else ""
         if suffix == "letter":        # the recogniser writes a letter as one capital
@@ -130,7 +176,9 @@ class Grammar:
         if kind == "seq":
             return " ".join(self.jsgf(c) for c in node[1])
         if kind == "alt":
-            return "(" + " | ".join(self.jsgf(c) for c in node[1]) + ")"
+            weights = node[2] if len(node) > 2 else (1.0,) * len(node[1])
+            return "(" + " | ".join(("" if w == 1.0 else f"/{w:g}/ ") + self.jsgf(c)
+                                    for c, w in zip(node[1], weights)) + ")"
         if kind == "opt":
             return "[" + self.jsgf(node[1]) + "]"
         if kind == "ref":

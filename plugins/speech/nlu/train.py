@@ -38,7 +38,7 @@ def generate(domain: Domain, n: int = SENTENCES, seed: int = 1) -> list[tuple[st
         got = 0
         while got < per and tries < per * 20:
             tries += 1
-            s = domain.sample(name, rng, LETTERS)
+            s = domain.sample(name, rng, LETTERS, weighted=False)
             key = " ".join(w for w, _ in s)
             if key not in seen:
                 seen.add(key)
@@ -48,7 +48,7 @@ def generate(domain: Domain, n: int = SENTENCES, seed: int = 1) -> list[tuple[st
         if spec.operation:
             continue
         for _ in range(300):
-            out.append((name, domain.sample(name, rng, LETTERS)))
+            out.append((name, domain.sample(name, rng, LETTERS, weighted=False)))
     return out
 
 
