@@ -83,11 +83,9 @@ def pick(nodes: list[Node], rng: random.Random, weights: tuple[float, ...] | Non
          weighted: bool = True) -> Node:
     """One of ``nodes``, by ``weights``, or by the items' own (:func:`weight`); all alike
     when not ``weighted``."""
-    if len(nodes) == 1:                     # a lone weighted item: no draw
-        return nodes[0]
     if weights is None:
         weights = tuple(weight(n) if weighted else 1.0 for n in nodes)
-    if all(w == 1.0 for w in weights):      # the same draws as before weights existed
+    if all(w == 1.0 for w in weights):      # the same draws as without weights
         return rng.choice(nodes)
     return rng.choices(nodes, weights)[0]
 
@@ -153,6 +151,8 @@ class Grammar:
         if kind == "seq":
             return [t for child in node[1] for t in self.sample(child, rng, role, weighted)]
         if kind == "alt":
+            if len(node[1]) == 1:           # a lone weighted item: its list drew it already
+                return self.sample(node[1][0], rng, role, weighted)
             weights = node[2] if weighted and len(node) > 2 else (1.0,) * len(node[1])
             return self.sample(pick(node[1], rng, weights), rng, role, weighted)
         if kind == "opt":
