@@ -259,3 +259,12 @@ def test_the_nlu_gives_the_same_answer_when_asked_again(nlu):
     a = nlu("put the black A on the white B")
     a.entities["source"]["letter"] = "Z"        # a caller that changes what it got
     assert nlu("put the black A on the white B").entities["source"]["letter"] == "A"
+
+
+def test_token_features_come_in_one_order_whatever_the_hash_seed():
+    """Training sums features in this order; a set's order changes with PYTHONHASHSEED, and
+    with it the trained tag model, so `rosa-engine speech train` would not be reproducible."""
+    from rosa.plugins.speech.nlu.features import token_features
+    last = token_features("put the white box on the black cube".split())[-1]
+    after = [f for f in last if f.startswith("after=")]
+    assert after == sorted(after) and len(after) == len(set(after)) == 6

@@ -52,7 +52,7 @@ def token_features(words: list[str]) -> list[list[str]]:
              f"n2={pad[j + 2]}", f"p1w={pad[j - 1]}_{word}", f"wn1={word}_{pad[j + 1]}",
              f"p2p1={pad[j - 2]}_{pad[j - 1]}", f"n1n2={pad[j + 1]}_{pad[j + 2]}",
              f"pos={min(i, 8)}", f"rpos={min(len(s) - 1 - i, 8)}"]
-        f += [f"after={x}" for x in set(s[:i])]
-        f += [f"before={x}" for x in set(s[i + 1:])]
+        f += [f"after={x}" for x in sorted(set(s[:i]))]     # sorted: one order in every process
+        f += [f"before={x}" for x in sorted(set(s[i + 1:]))]
         rows.append(f)
     return rows
