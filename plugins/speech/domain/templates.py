@@ -74,9 +74,14 @@ def _weight(tokens: list[str], i: int, text: str) -> tuple[float, int]:
     return weight, i + 1
 
 
+def alt_weights(node: Node) -> tuple[float, ...]:
+    """The weights of an alternative's options: 1 each unless the template gave them."""
+    return node[2] if len(node) > 2 else (1.0,) * len(node[1])
+
+
 def weight(node: Node) -> float:
     """The weight a list item (a template, a rule alternative, a slot phrase) was given."""
-    return node[2][0] if node[0] == "alt" and len(node) > 2 and len(node[1]) == 1 else 1.0
+    return alt_weights(node)[0] if node[0] == "alt" and len(node[1]) == 1 else 1.0
 
 
 def pick(nodes: list[Node], rng: random.Random, weights: tuple[float, ...] | None = None,
@@ -153,7 +158,7 @@ class Grammar:
         if kind == "alt":
             if len(node[1]) == 1:           # a lone weighted item: its list drew it already
                 return self.sample(node[1][0], rng, role, weighted)
-            weights = node[2] if weighted and len(node) > 2 else (1.0,) * len(node[1])
+            weights = alt_weights(node) if weighted else (1.0,) * len(node[1])
             return self.sample(pick(node[1], rng, weights), rng, role, weighted)
         if kind == "opt":
             return self.sample(node[1], rng, role, weighted) if rng.random() < 0.5 else []
@@ -176,9 +181,8 @@ class Grammar:
         if kind == "seq":
             return " ".join(self.jsgf(c) for c in node[1])
         if kind == "alt":
-            weights = node[2] if len(node) > 2 else (1.0,) * len(node[1])
             return "(" + " | ".join(("" if w == 1.0 else f"/{w:g}/ ") + self.jsgf(c)
-                                    for c, w in zip(node[1], weights)) + ")"
+                                    for c, w in zip(node[1], alt_weights(node))) + ")"
         if kind == "opt":
             return "[" + self.jsgf(node[1]) + "]"
         if kind == "ref":
