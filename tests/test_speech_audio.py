@@ -21,7 +21,7 @@ from rosa.plugins.speech.pipeline import assemble  # noqa: E402
 from rosa.plugins.speech.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end, write_wav  # noqa: E402
 from rosa.plugins.speech.tts import MicGate, Speaker  # noqa: E402
-from rosa.plugins.speech.vad import Endpointer, make_vad  # noqa: E402
+from rosa.plugins.speech.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
 from rosa.plugins.speech.vocab import build  # noqa: E402
 
 LETTERS = sorted(set("ABCRSTEMOPU"))
@@ -225,6 +225,27 @@ def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
         voiced = [0] * 12 + [1] * 10 + [0] * pause + [1] * 8 + [0] * 30
         content = [np.array([k, v] + [0] * 478, np.int16) for k, v in enumerate(voiced)]
         assert heard(lag=True) == heard(lag=False) != [], pause
+
+
+def test_a_time_in_seconds_means_the_frames_it_spans():
+    """A hangover and a quick silence of 0.09 s are 3 frames of 30 ms, although 3 frames add
+    up to 0.0899... in floating point."""
+    class Marks:
+        def __call__(self, samples):
+            return float(samples[0])
+
+        def reset(self):
+            pass
+
+    ep, kept, end = Endpointer(Marks(), EndpointerConfig(hangover=0.09, quick_silence=0.09)), [], None
+    voiced = [0] * 10 + [1] * 10 + [0] * 30
+    for k, v in enumerate(voiced):
+        ep.complete = k > 12                    # the caller found the words whole
+        for kind, data in ep(Frame(k * FRAME_S, np.array([v] + [0] * 479, np.int16))):
+            kept += [f.t for f in data] if kind == "start" else [data.t] if kind == "audio" else []
+            end = k if kind == "end" else end
+    assert round(kept[-1] / FRAME_S) == 22        # the 3 frames after the last voiced one
+    assert end == 22                              # and it ends at the third
 
 
 def test_the_vad_hears_each_frame_before_the_denoiser_hands_it_on():

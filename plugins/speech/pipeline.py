@@ -30,11 +30,10 @@ from .denoise import Denoiser
 from .nlu.understand import UNKNOWN, Understanding, Understood
 from .stt import Recognizer, Transcript
 from .tts import MicGate
-from .vad import Endpointer
+from .vad import EPS, Endpointer
 from .wake import WakeDetector, strip_phrase
 
 Publish = Callable[[str, Any], None]
-_EPS = 1e-6                         # frame times are sums of floats: 7 frames may be 0.2099...
 _SILENCE = np.zeros(FRAME, np.int16)
 
 
@@ -186,10 +185,10 @@ class SpeechPipeline:
             self.ep.complete = False
             self.go_on_wait = None
             return
-        if self.go_on_wait is not None and quiet >= self.go_on_wait - _EPS:
+        if self.go_on_wait is not None and quiet >= self.go_on_wait - EPS:
             self.go_on_wait, self.ep.complete = None, True
             return
-        if self.checked or quiet < self.ep.c.hangover:
+        if self.checked or self.ep.kept:   # the recogniser has not heard all of the hangover
             return
         self.checked = True
         text, _ = self._best(self.stt.peek(), pausing=True)
@@ -202,7 +201,7 @@ class SpeechPipeline:
             complete = self.is_complete(rest)
             if complete and self.may_go_on(rest):
                 wait = self.go_on_pause(len(text.split()))
-                complete = quiet >= wait - _EPS
+                complete = quiet >= wait - EPS
                 self.go_on_wait = None if complete else wait
             self.ep.complete = complete
 
@@ -216,7 +215,7 @@ class SpeechPipeline:
     def go_on_pause(self, words: int) -> float:
         """The pause after which such a command is over: ``go_on`` of the time the speaker
         takes for a word, between the hangover and ``go_on_max``.  A slow speaker pauses
-        longer before "and" (espeak-ng at 140 words a minute for 120-150 ms, as long as the
+        longer before "and" (espeak-ng at 140 words a minute for 120-150 ms, longer than the
         hangover); a fast one waits a frame longer than any other command at most."""
         per_word = (self.ep.last_voice - self.speech_start) / max(words, 1)
         return min(self.c.go_on_max, max(self.ep.c.hangover, self.c.go_on * per_word))

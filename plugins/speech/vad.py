@@ -4,7 +4,10 @@ The endpointer keeps ``pre_roll`` of audio before the onset and goes on for ``ha
 after the last voiced frame, so that a short "yes" or a single letter is never clipped (the
 paper's failure, 8.3); it ends a segment after ``silence`` without voice, or sooner
 (``quick_silence``) when the caller says the words so far are complete, and always after
-``max_length``.  Times are frame times, so the same audio gives the same segments.
+``max_length``.  The caller judges a pause at the first frame that is not kept (``kept`` is
+False), when the recogniser has all the audio the pause keeps.  Times are frame times, so
+the same audio gives the same segments; a time in seconds means the frames it spans (0.09
+s: 3 frames of 30 ms), whatever the rounding of the frames' sums.
 """
 
 from __future__ import annotations
@@ -18,6 +21,8 @@ import numpy as np
 
 from .audio import FRAME_S, RATE, Frame
 from .errors import SpeechError
+
+EPS = 1e-6                  # frame times are sums of floats: 3 frames may be 0.0899999...
 
 
 class Vad(Protocol):
@@ -90,7 +95,7 @@ class EndpointerConfig:
     threshold: float = 0.5        # frame is voiced above this probability
     onset: float = 0.09           # voiced time (within 2x this) that opens a segment
     pre_roll: float = 0.3
-    hangover: float = 0.1         # audio kept after the last voiced frame
+    hangover: float = 0.1         # audio kept after the last voiced frame (3 frames)
     silence: float = 0.5          # silence that ends a segment
     quick_silence: float = 0.1    # ... when the words so far are complete
     max_length: float = 10.0
@@ -109,7 +114,7 @@ class Endpointer:
         self.last_voice = 0.0
         self.voiced = 0.0          # voiced seconds in the current segment
         self.complete = False      # set by the caller from the partial hypothesis
-        self.kept = True           # with a lag: whether the last frame judged is kept
+        self.kept = True           # whether the last frame judged is kept (with a lag: handed on next)
 
     def reset(self) -> None:
         self.active = False
@@ -143,12 +148,12 @@ class Endpointer:
             self.last_voice = frame.t + FRAME_S
             self.voiced += FRAME_S
         quiet = frame.t + FRAME_S - self.last_voice
-        keep = quiet <= self.c.hangover or voiced
+        keep = quiet <= self.c.hangover + EPS or voiced
         if (keep if heard is None else self.kept):  # with a lag, the frame judged last call
             out.append(("audio", frame))
         self.kept = keep
         limit = self.c.quick_silence if self.complete else self.c.silence
-        if quiet >= limit:
+        if quiet >= limit - EPS:
             out.append(("end", "silence"))
         elif frame.t + FRAME_S - self.start_t >= self.c.max_length:
             out.append(("end", "max_length"))
@@ -159,7 +164,8 @@ class Endpointer:
     def cut(self, frame: Frame) -> bool:
         """End the segment at ``frame`` if the caller has just found it complete and the
         quick silence has passed (the end ``__call__`` would give at the next frame)."""
-        if self.active and self.complete and frame.t + FRAME_S - self.last_voice >= self.c.quick_silence:
+        quiet = frame.t + FRAME_S - self.last_voice
+        if self.active and self.complete and quiet >= self.c.quick_silence - EPS:
             self.active = False
             return True
         return False
