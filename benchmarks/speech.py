@@ -243,6 +243,7 @@ def audio(text: str, voice: str, rate: int, cache: Path) -> np.ndarray:
 
 # -- running the pipeline -------------------------------------------------------------
 ENROL = 40                                     # sentences each voice reads to adapt to it
+PRIME = 2                                      # segments a new pipeline decodes twice (stt warm_up)
 
 
 def enrol_texts(exclude: set[str]) -> list[str]:
@@ -272,7 +273,12 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
                online: str | None = None) -> dict[str, Any]:
     """Play items one after another through one pipeline; collect what it published.
     ``online``: learn the voice on from the commands understood (one voice's items), as the
-    plugin does for a signed-in person, saving it under this name."""
+    plugin does for a signed-in person, saving it under this name.
+
+    A workstation starts its pipeline once, but each chunk of a run here starts one anew, and
+    a pipeline decodes its first ``PRIME`` segments twice while it learns the microphone's
+    cepstral mean.  So the chunk's first items are played once before, in other noise, as
+    a start-up that is not scored: their latencies are kept apart (``"first"``)."""
     domain = load_domain()
     nlu = nlu_train.load(domain)
     got: list[tuple[float, str, Any]] = []
@@ -287,13 +293,16 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
     def heard(samples: np.ndarray, words: str, confidence: float) -> None:
         due["now"] = learner.heard(samples, words, confidence) or due["now"]
 
-    if learner is not None:
-        pipe.on_command = heard
     t = busy = 0.0
     compute = 0.0
     audio_s = 0.0
-    results = []
-    for i, it in enumerate(items):
+    results, first = [], []
+    # (noise seed, item, scored): the start-up's noise differs from the items' own
+    plays = [(10_000 + i, it, False) for i, it in enumerate(items[:PRIME])] + \
+            [(i, it, True) for i, it in enumerate(items)]
+    for i, it, scored in plays:
+        if scored and learner is not None:      # learns from the scored items only
+            pipe.on_command = heard
         if voices:
             pipe.use_voice(Path(voices[it["voice"]]))
         x = audio(it["text"], it["voice"], it["rate"], cache)
@@ -303,6 +312,7 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
         end_voice = t + 0.5 + speech_end(x)
         noisy = mix(clip, snr, seed=i)
         start = len(got)
+        spent_here = 0.0
         for f in frames_of(noisy, t):
             arrival = clock["t"] = f.t + FRAME_S
             n = len(got)
@@ -310,13 +320,12 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
             pipe.process([f])
             pipe.tick(arrival)
             spent = time.perf_counter() - began
-            compute += spent
+            spent_here += spent
             # Frames arrive in real time and queue while the pipeline is busy: a message is
             # out when the frame that made it is done, backlog included.
             busy = max(busy, arrival) + spent
             if len(got) > n:
                 got[n:] = [(busy, g[1], g[2]) for g in got[n:]]
-        audio_s += len(clip) / 16000
         t += len(clip) / 16000
         pipe.sleep()
         if due["now"]:                     # live, a thread does this while the person goes on
@@ -324,14 +333,19 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
             path = learner.enrolment.adapt().write(cache / "online" / f"{online}.means")
             pipe.use_voice(path, reload=True)
         mine = got[start:]
-        finals = [g for g in mine if g[1] == "utterance" and g[2].final]
         intents = [g for g in mine if g[1] == "intent"]
+        if not scored:
+            first += [intents[0][0] - end_voice] if intents else []
+            continue
+        compute += spent_here
+        audio_s += len(clip) / 16000
+        finals = [g for g in mine if g[1] == "utterance" and g[2].final]
         results.append({"hyp": " ".join(g[2].text for g in finals),
                         "intent": intents[0][2].name if intents else "",
                         "entities": dict(intents[0][2].entities) if intents else {},
                         "latency": (intents[0][0] - end_voice) if intents else None,
                         "wake": sum(1 for g in mine if g[1] == "wake_word")})
-    return {"results": results, "compute": compute, "audio": audio_s}
+    return {"results": results, "compute": compute, "audio": audio_s, "first": first}
 
 
 def _task(args: tuple) -> tuple[str, dict[str, Any]]:
@@ -451,8 +465,9 @@ def main(argv: list[str] | None = None) -> int:
     runs: dict[str, dict[str, Any]] = {}
     for key in sorted(parts):
         name = key.rsplit("#", 1)[0]
-        run = runs.setdefault(name, {"results": [], "compute": 0.0, "audio": 0.0})
+        run = runs.setdefault(name, {"results": [], "compute": 0.0, "audio": 0.0, "first": []})
         run["results"] += parts[key]["results"]
+        run["first"] += parts[key]["first"]
         run["compute"] += parts[key]["compute"]
         run["audio"] += parts[key]["audio"]
     nlu = nlu_train.load(load_domain())
@@ -493,6 +508,7 @@ def main(argv: list[str] | None = None) -> int:
     enrolled_s = np.mean([Voice.read(p).frames for p in voice_files["10 dB"].values()]) / 100
     lat10 = [r["latency"] for r in runs["ours 10 dB"]["results"] if r["latency"] is not None]
     silence_s = merged({})["vad"]["silence"]
+    first = runs["adapted 10 dB"]["first"] or [float("nan")]
     waited = [x for x in lat10 if x >= silence_s]
     quick = [x for x in lat10 if x < silence_s]
     pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
@@ -525,6 +541,11 @@ def main(argv: list[str] | None = None) -> int:
              f"latency at 10 dB: {pct(len(waited) / max(len(lat10), 1))} of the commands waited the "
              f"{silence_s:g} s silence because the words so far could go on; the others: p50 "
              f"{ms(np.percentile(quick, 50))}, p95 {ms(np.percentile(quick, 95))}",
+             f"start-up: each chunk of {CHUNK} commands runs through a new pipeline, which decodes its "
+             f"first {PRIME} segments twice while it learns the microphone; a workstation does that "
+             f"once, so each chunk first hears its first {PRIME} commands in other noise, unscored. "
+             f"Those start-up commands, adapted at 10 dB: latency p50 {ms(np.percentile(first, 50))}, "
+             f"max {ms(max(first))} ({len(first)} commands)",
              "WER by voice, clean: "
              + ", ".join(f"{v} {pct(w)}" for v, w in by_voice(items, runs["ours clean"])),
              "WER by voice, 10 dB, unadapted → adapted: "
