@@ -175,8 +175,14 @@ def test_the_pause_that_ends_a_pick_follows_the_speakers_pace(nlu):
     assert pipe.go_on_pause(8) == pytest.approx(0.21)         # half a word, at most 0.21 s
     pipe.ep.last_voice = 12.4                                  # 8 words in 2.4 s
     assert pipe.go_on_pause(8) == pytest.approx(0.15)
-    pipe.ep.last_voice = 10.6                                  # 3 words in 0.6 s: fast
-    assert pipe.go_on_pause(3) == pytest.approx(0.1)          # the hangover
+    pipe.ep.last_voice = 10.45                                 # 3 words in 0.45 s: fast
+    assert pipe.go_on_pause(3) == pytest.approx(0.09)         # the hangover
+    # any other whole command: a third of a word, from the quick silence to 0.12 s
+    assert pipe.end_pause(3) == pytest.approx(0.09)
+    pipe.ep.last_voice = 11.2                                  # 4 words in 1.2 s: slow
+    assert pipe.end_pause(4) == pytest.approx(0.099)
+    pipe.ep.last_voice = 13.5
+    assert pipe.end_pause(8) == pytest.approx(0.12)
     assert pipe.may_go_on("take my cube") and pipe.may_go_on("pick up the black A")
     assert not pipe.may_go_on("put the black A on the white B") and not pipe.may_go_on("yes")
     # no command of the domain goes on with "and" after "please" or "up": such a pick is over

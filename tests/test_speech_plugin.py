@@ -145,9 +145,11 @@ def test_a_missing_domain_file_is_a_config_error_naming_it(tmp_path):
         engine_for(workstation(tmp_path, domain="nowhere.yaml"))
 
 
-def test_a_go_on_wait_longer_than_the_silence_is_refused_when_the_workstation_loads(tmp_path):
+def test_pauses_out_of_order_are_refused_when_the_workstation_loads(tmp_path):
     with pytest.raises(ConfigError, match=r"config\.vad\.go_on_max is 0\.6 s.*less than the silence"):
         engine_for(workstation(tmp_path, vad={"go_on_max": 0.6}))
+    with pytest.raises(ConfigError, match=r"config\.vad\.pause_max is 0\.05 s.*at least the quick silence"):
+        engine_for(workstation(tmp_path, vad={"pause_max": 0.05}))
 
 
 def test_an_unknown_tts_voice_in_the_config_is_refused_in_one_sentence(tmp_path):

@@ -12,8 +12,8 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "wake": {"phrase": "hey rosa", "detector": "grammar", "threshold": 1e-30, "required": True,
              "listen": 6.0},
     "vad": {"engine": "silero", "aggressiveness": 2, "threshold": 0.5, "onset": 0.09,
-            "pre_roll": 0.3, "hangover": 0.1, "silence": 0.5, "quick_silence": 0.1,
-            "go_on": 0.5, "go_on_max": 0.21, "max_length": 10.0},
+            "pre_roll": 0.3, "hangover": 0.09, "silence": 0.5, "quick_silence": 0.09,
+            "go_on": 0.5, "go_on_max": 0.21, "pause": 0.33, "pause_max": 0.12, "max_length": 10.0},
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
             "decoder": {}},
     "nlu": {"min_confidence": 0.45},
@@ -59,7 +59,11 @@ SCHEMA: dict[str, Any] = {
             "aggressiveness": {"type": "integer", "minimum": 0, "maximum": 3},
             "threshold": {"type": "number", "minimum": 0, "maximum": 1},
             **{k: _SECONDS for k in ("onset", "pre_roll", "hangover", "silence", "quick_silence",
-                                     "go_on_max", "max_length")},
+                                     "go_on_max", "pause_max", "max_length")},
+            "pause": {"type": "number", "minimum": 0,
+                      "description": "pause that ends any other whole command, in words of the "
+                                     "speaker's pace; at most pause_max seconds, at least "
+                                     "quick_silence"},
             "go_on": {"type": "number", "minimum": 0,
                       "description": "pause that ends a pick or take that may go on (\"and put "
                                      "it on the B\"), in words of the speaker's pace; at most "
@@ -108,3 +112,7 @@ def check(c: dict[str, dict[str, Any]]) -> None:
     if not vad["hangover"] <= vad["go_on_max"] < vad["silence"]:
         raise SpeechError(f"config.vad.go_on_max is {vad['go_on_max']} s; it must be at least the "
                           f"hangover ({vad['hangover']} s) and less than the silence ({vad['silence']} s)")
+    if not vad["quick_silence"] <= vad["pause_max"] < vad["silence"]:
+        raise SpeechError(f"config.vad.pause_max is {vad['pause_max']} s; it must be at least the "
+                          f"quick silence ({vad['quick_silence']} s) and less than the silence "
+                          f"({vad['silence']} s)")

@@ -7,12 +7,13 @@ segment is open it publishes the partial transcript every ``partial_every`` seco
 it decodes what it has heard in full and asks whether that is a whole command: a known intent,
 with the cubes and places its operation needs, that does not end in a word no command of
 that intent ends with ("put the", "could you", "place it on").  If so the segment ends after
-the endpointer's ``quick_silence``, otherwise only after the longer ``silence``, so that "put
-the black A ... on the B" is not cut but "yes" is answered at once.  A whole command that only puts a cube
-into the gripper ("take my cube") may still go on with where the cube goes ("... and put it
-on the B"): it ends after a pause measured against the speaker's pace (``go_on``), so a slow
-speaker's pause before "and" does not cut it.  After a command that was not understood the
-microphone stays open.
+a pause measured against the speaker's pace (``pause`` of a word, from the endpointer's
+``quick_silence`` to ``pause_max``), otherwise only after the longer ``silence``, so that
+"put the black A ... on the B" is not cut but "yes" is answered at once.  A whole command
+that only puts a cube into the gripper ("take my cube") may still go on with where the cube
+goes ("... and put it on the B"): it ends after a longer pause at the speaker's pace
+(``go_on``), so a slow speaker's pause before "and" does not cut it.  After a command that
+was not understood the microphone stays open.
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ class PipelineConfig:
     complete_confidence: float = 0.7
     go_on: float = 0.5              # pause, in words of the speaker's pace, that ends a pick
     go_on_max: float = 0.21         # ... or take that may go on ("and put it on the B")
+    pause: float = 0.33             # ... that ends any other whole command
+    pause_max: float = 0.12
 
 
 class SpeechPipeline:
@@ -199,8 +202,9 @@ class SpeechPipeline:
             self.ep.complete = heard      # the wake phrase alone
         else:
             complete = self.is_complete(rest)
-            if complete and self.may_go_on(rest):
-                wait = self.go_on_pause(len(text.split()))
+            if complete:
+                words = len(text.split())
+                wait = self.go_on_pause(words) if self.may_go_on(rest) else self.end_pause(words)
                 complete = quiet >= wait - EPS
                 self.go_on_wait = None if complete else wait
             self.ep.complete = complete
@@ -217,8 +221,19 @@ class SpeechPipeline:
         takes for a word, between the hangover and ``go_on_max``.  A slow speaker pauses
         longer before "and" (espeak-ng at 140 words a minute for 120-150 ms, longer than the
         hangover); a fast one waits a frame longer than any other command at most."""
-        per_word = (self.ep.last_voice - self.speech_start) / max(words, 1)
-        return min(self.c.go_on_max, max(self.ep.c.hangover, self.c.go_on * per_word))
+        return min(self.c.go_on_max, max(self.ep.c.hangover, self.c.go_on * self._per_word(words)))
+
+    def end_pause(self, words: int) -> float:
+        """The pause after which any other whole command is over: ``pause`` of the time the
+        speaker takes for a word, between the endpointer's ``quick_silence`` and
+        ``pause_max``.  espeak-ng at 140 words a minute pauses between words for 3 frames
+        or more, so a slow speaker's "beside a dark ‖ cube" is not cut at "dark"; a fast one
+        is answered after the quick silence."""
+        return min(self.c.pause_max, max(self.ep.c.quick_silence, self.c.pause * self._per_word(words)))
+
+    def _per_word(self, words: int) -> float:
+        """Seconds the speaker has taken per word so far."""
+        return (self.ep.last_voice - self.speech_start) / max(words, 1)
 
     def _best(self, t: Transcript, pausing: bool = False) -> tuple[str, float]:
         """The recogniser's best words and confidence, unless they make no whole command and
@@ -341,7 +356,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig(wake_required=wake["required"], listen=wake["listen"],
                                              partial_every=stt["partial_every"], go_on=vad["go_on"],
-                                             go_on_max=vad["go_on_max"]))
+                                             go_on_max=vad["go_on_max"], pause=vad["pause"],
+                                             pause_max=vad["pause_max"]))
     pipeline.vocab = vocab
     if stt.get("denoise"):
         pipeline.denoise = Denoiser(float(stt["denoise"]))

@@ -9,7 +9,7 @@ Config (every key optional; defaults in :mod:`.config`)::
           wav_dir: ../tests/fixtures/speech   # where relative `audio_file` paths start
           letters: auto                 # the letters of the cubes in the scene
           wake: {phrase: hey rosa, detector: grammar, listen: 6}
-          vad: {engine: silero, hangover: 0.1, silence: 0.5, max_length: 10}
+          vad: {engine: silero, hangover: 0.09, silence: 0.5, max_length: 10}
           stt: {model: domain}          # domain | grammar | general
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
           voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)

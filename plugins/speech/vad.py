@@ -4,8 +4,8 @@ The endpointer keeps ``pre_roll`` of audio before the onset and goes on for ``ha
 after the last voiced frame, so that a short "yes" or a single letter is never clipped (the
 paper's failure, 8.3); it ends a segment after ``silence`` without voice, or sooner
 (``quick_silence``) when the caller says the words so far are complete, and always after
-``max_length``.  The caller judges a pause at the first frame that is not kept (``kept`` is
-False), when the recogniser has all the audio the pause keeps.  Times are frame times, so
+``max_length``.  The caller judges a pause once the recogniser has all the audio the pause
+keeps (``kept`` is False): at the last frame of the hangover.  Times are frame times, so
 the same audio gives the same segments; a time in seconds means the frames it spans (0.09
 s: 3 frames of 30 ms), whatever the rounding of the frames' sums.
 """
@@ -95,9 +95,9 @@ class EndpointerConfig:
     threshold: float = 0.5        # frame is voiced above this probability
     onset: float = 0.09           # voiced time (within 2x this) that opens a segment
     pre_roll: float = 0.3
-    hangover: float = 0.1         # audio kept after the last voiced frame (3 frames)
+    hangover: float = 0.09        # audio kept after the last voiced frame (3 frames)
     silence: float = 0.5          # silence that ends a segment
-    quick_silence: float = 0.1    # ... when the words so far are complete
+    quick_silence: float = 0.09   # ... when the words so far are complete
     max_length: float = 10.0
 
 
@@ -114,7 +114,8 @@ class Endpointer:
         self.last_voice = 0.0
         self.voiced = 0.0          # voiced seconds in the current segment
         self.complete = False      # set by the caller from the partial hypothesis
-        self.kept = True           # whether the last frame judged is kept (with a lag: handed on next)
+        self.kept = True           # whether more audio of this pause is to come (with a lag: the
+                                   # frame judged last is handed on at the next call)
 
     def reset(self) -> None:
         self.active = False
@@ -126,7 +127,9 @@ class Endpointer:
         """``heard``: what the VAD judges instead of the frame's own samples, when those are
         the audio of the frame before (the denoiser's delay, :mod:`.denoise`); the audio then
         is kept or not as it was judged, a call later, and the pre-roll starts a frame later,
-        so the recogniser hears the same audio as without the lag."""
+        so the recogniser hears the same audio as without the lag.  The last frame a pause
+        keeps is handed on at once, as ``heard`` (cleaned without the delay), so that the
+        pause is judged as soon as without the lag, not a frame later."""
         voiced = self.vad(frame.samples if heard is None else heard) >= self.c.threshold
         if not self.active:
             self.history.append((frame, voiced))
@@ -149,9 +152,12 @@ class Endpointer:
             self.voiced += FRAME_S
         quiet = frame.t + FRAME_S - self.last_voice
         keep = quiet <= self.c.hangover + EPS or voiced
+        last = keep and not voiced and quiet + FRAME_S > self.c.hangover + EPS
         if (keep if heard is None else self.kept):  # with a lag, the frame judged last call
             out.append(("audio", frame))
-        self.kept = keep
+        if last and heard is not None:
+            out.append(("audio", Frame(frame.t, heard)))
+        self.kept = keep and not last             # more of this pause's audio is to come
         limit = self.c.quick_silence if self.complete else self.c.silence
         if quiet >= limit - EPS:
             out.append(("end", "silence"))
