@@ -145,6 +145,16 @@ def test_an_unknown_rule_is_named_with_a_suggestion(tmp_path):
         load_domain(bad)
 
 
+def test_a_rule_that_refers_to_itself_is_named(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((FIXTURES / "tiny.yaml").read_text()
+                   .replace("cube: [cube, block]", 'cube: [cube, block, "<desc> cube"]'))
+    with pytest.raises(ConfigError) as err:
+        load_domain(bad)
+    assert "bad.yaml:12" in str(err.value) and "rules.cube" in str(err.value)
+    assert "rule <cube> refers to itself: <cube> → <desc> → <cube>" in str(err.value)
+
+
 def test_a_stale_model_says_how_to_retrain(tmp_path):
     copy = tmp_path / "cubes.yaml"
     copy.write_text(load_domain().file.read_text() + "\n# edited\n")

@@ -247,6 +247,10 @@ def load_domain(path: str | Path = DEFAULT_DOMAIN) -> Domain:
         for slot in names(node, "slot"):
             if slot not in slots:
                 raise _fail(at(*where_keys), f"unknown slot {{{slot}}}{suggest(slot, sorted(slots))}")
+    loop = _loop(rules)
+    if loop:
+        raise _fail(at("rules", loop[0]), f"rule <{loop[0]}> refers to itself: "
+                    + " → ".join(f"<{r}>" for r in loop) + "; a rule may not be recursive")
     if "letter" not in entity.values():
         raise _fail(at("slots"), "the domain needs a slot with `letters: true`")
     letter_names = {k: list(v) for k, v in (data.get("letters") or {}).items()}
@@ -256,6 +260,31 @@ def load_domain(path: str | Path = DEFAULT_DOMAIN) -> Domain:
         pronunciations={k: list(v) for k, v in (data.get("pronunciations") or {}).items()},
         wake_phrases=list(data.get("wake_phrases") or []),
         digest=hashlib.sha256(path.read_bytes()).hexdigest()[:16])
+
+
+def _loop(rules: dict[str, list[Node]]) -> list[str]:
+    """A chain of rules that leads back to its first one (``[a, b, a]``), or ``[]``: the
+    walks over the templates (sampling, the words a command may end with) would not end."""
+    refs = {k: sorted(set().union(*(names(a, "ref") for a in alts))) for k, alts in rules.items()}
+    free: set[str] = set()                       # rules known to lead to no loop
+
+    def walk(name: str, path: list[str]) -> list[str]:
+        if name in path:
+            return path[path.index(name):] + [name]
+        if name in free:
+            return []
+        for ref in refs.get(name, ()):
+            found = walk(ref, path + [name])
+            if found:
+                return found
+        free.add(name)
+        return []
+
+    for name in refs:
+        found = walk(name, [])
+        if found:
+            return found
+    return []
 
 
 def _all_nodes(data, rules, intents):
