@@ -145,6 +145,14 @@ def test_an_unknown_rule_is_named_with_a_suggestion(tmp_path):
         load_domain(bad)
 
 
+def test_the_nlu_keeps_the_answers_it_is_asked_for_again(domain):
+    nlu = nlu_train.load(domain)
+    for i in range(100):                     # the pipeline asks again at every pause
+        nlu("put the black A on the white B")
+        nlu(f"pick up the {'ABCRSTEMOPU'[i % 11]} number {i}")
+    assert "put the black A on the white B" in nlu.recent and len(nlu.recent) == 64
+
+
 def test_a_rule_that_refers_to_itself_is_named(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text((FIXTURES / "tiny.yaml").read_text()

@@ -76,11 +76,12 @@ class Understanding:
                             self.colors[p[1]] = value
 
     def __call__(self, text: str) -> Understood:
-        if text not in self.recent:
+        u = self.recent.pop(text, None)          # put back last: the least recently used go first
+        if u is None:
             if len(self.recent) >= _RECENT:
                 del self.recent[next(iter(self.recent))]
-            self.recent[text] = self.understand(text)
-        u = self.recent[text]
+            u = self.understand(text)
+        self.recent[text] = u
         return replace(u, entities=copy.deepcopy(u.entities))    # the caller's own to change
 
     def understand(self, text: str) -> Understood:
