@@ -17,7 +17,9 @@ the whole utterance at its end.  The domain has a few hundred words, so the flat
 up with the audio (real-time factor about 0.04), and the full decode at every pause costs
 about 3 ms instead of 35 ms (p95 67 ms), with fewer errors, not more
 (``benchmarks/RESULTS.md``).  The ``decoder`` options of the config go on top of these; the
-language weight of this search is ``fwdflatlw``, not ``lw``.
+language weight of this search is ``fwdflatlw``.  ``lw`` still counts: in a check on four
+noisy commands, ``lw`` 2 or 30 gave the same best words as the default but other confidences
+(their posterior in the lattice).
 
 A little noise (``dither``) is added to every frame: digital silence, as from a synthesiser
 or a muted input, otherwise throws the recogniser's noise and level estimates off.
