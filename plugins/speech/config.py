@@ -109,10 +109,8 @@ def merged(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
 def check(c: dict[str, dict[str, Any]]) -> None:
     """What the schema cannot say of the merged config ``c``; a SpeechError names the key."""
     vad = c["vad"]
-    if not vad["hangover"] <= vad["go_on_max"] < vad["silence"]:
-        raise SpeechError(f"config.vad.go_on_max is {vad['go_on_max']} s; it must be at least the "
-                          f"hangover ({vad['hangover']} s) and less than the silence ({vad['silence']} s)")
-    if not vad["quick_silence"] <= vad["pause_max"] < vad["silence"]:
-        raise SpeechError(f"config.vad.pause_max is {vad['pause_max']} s; it must be at least the "
-                          f"quick silence ({vad['quick_silence']} s) and less than the silence "
-                          f"({vad['silence']} s)")
+    for key, least in (("go_on_max", "hangover"), ("pause_max", "quick_silence")):
+        if not vad[least] <= vad[key] < vad["silence"]:
+            raise SpeechError(f"config.vad.{key} is {vad[key]} s; it must be at least the "
+                              f"{least.replace('_', ' ')} ({vad[least]} s) and less than the "
+                              f"silence ({vad['silence']} s)")
