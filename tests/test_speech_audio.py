@@ -210,14 +210,17 @@ def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
     assert not pipe.is_complete("put the black A next to")    # "to" ends only pointing phrases
 
 
+class Marks:
+    """A VAD for made-up frames: a frame is voice when its second sample says so."""
+
+    def __call__(self, samples):
+        return float(samples[1])
+
+    def reset(self):
+        pass
+
+
 def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
-    class Marks:                       # a frame is voice when its samples say so
-        def __call__(self, samples):
-            return float(samples[1])
-
-        def reset(self):
-            pass
-
     def heard(lag: bool) -> list[int]:
         ep, out = Endpointer(Marks()), []
         for k in range(1 if lag else 0, len(content)):
@@ -236,18 +239,11 @@ def test_judging_each_frame_a_frame_early_gives_the_recogniser_the_same_audio():
 def test_a_time_in_seconds_means_the_frames_it_spans():
     """A hangover and a quick silence of 0.09 s are 3 frames of 30 ms, although 3 frames add
     up to 0.0899... in floating point."""
-    class Marks:
-        def __call__(self, samples):
-            return float(samples[0])
-
-        def reset(self):
-            pass
-
     ep, kept, end = Endpointer(Marks(), EndpointerConfig(hangover=0.09, quick_silence=0.09)), [], None
     voiced = [0] * 10 + [1] * 10 + [0] * 30
     for k, v in enumerate(voiced):
         ep.complete = k > 12                    # the caller found the words whole
-        for kind, data in ep(Frame(k * FRAME_S, np.array([v] + [0] * 479, np.int16))):
+        for kind, data in ep(Frame(k * FRAME_S, np.array([k, v] + [0] * 478, np.int16))):
             kept += [f.t for f in data] if kind == "start" else [data.t] if kind == "audio" else []
             end = k if kind == "end" else end
     assert round(kept[-1] / FRAME_S) == 22        # the 3 frames after the last voiced one
