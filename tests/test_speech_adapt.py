@@ -14,13 +14,13 @@ skip_without_speech()
 
 from helpers import REPO, engine_for, step, write  # noqa: E402
 from rosa.engine.cli import main  # noqa: E402
-from rosa.plugins.speech.adapt import SHAPE, Enrolment, Voice, prompts  # noqa: E402
+from rosa.plugins.speech.adapt import SHAPE, AcousticModel, Enrolment, Voice, prompts  # noqa: E402
 from rosa.plugins.speech.domain import LETTERS, load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
 from rosa.plugins.speech.stt import PocketsphinxRecognizer  # noqa: E402
 from rosa.plugins.speech.testaudio import silence, speak, write_wav  # noqa: E402
 from rosa.plugins.speech.vocab import build  # noqa: E402
-from rosa.plugins.speech.voices import sentences_file, voice_file  # noqa: E402
+from rosa.plugins.speech.voices import sentences_file, voice_file, weights_file  # noqa: E402
 
 VOICE = "en-029"          # the espeak-ng voice the bundled model hears worst
 HELD_OUT = ["put the black A on the white B", "give me the white O",
@@ -74,6 +74,28 @@ def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
     assert voice.means.shape == SHAPE and voice.sentences == 30 and voice.frames > 1000
     again = Voice.read(voice.write(tmp_path / "copy.means"))
     assert np.allclose(again.means, voice.means, atol=1e-5)
+    # the mixture weights, beside the means, as the model's sendump (-log in 0.1 steps)
+    assert weights_file(tmp_path / "copy.means").is_file() and voice.weights.shape == (3, 128, 5126)
+    assert np.allclose(again.weights, voice.weights, atol=0.06)
+    own = AcousticModel().logw
+    moved = np.abs(voice.weights - own).max(axis=(0, 1)) > 0.2
+    assert 300 < moved.sum() < 5126, moved.sum()     # the states the readings were heard in
+
+
+def test_the_tied_states_read_are_kept_with_the_sentences(tmp_path, vocab):
+    e = Enrolment(vocab)
+    for text in ("put the black A on the white B", "give me the white O"):
+        assert e.add(np.concatenate([silence(0.3), speak(text, VOICE), silence(0.3)]), text)
+    assert all(len(s.states) > 20 for s in e.sentences)
+    again = Enrolment(vocab)
+    again.load(e.save(tmp_path / "user-4.sentences.npz"))
+    assert [s.states for s in again.sentences] == [s.states for s in e.sentences]
+    with np.load(tmp_path / "user-4.sentences.npz") as z:     # a file from before the weights
+        np.savez(tmp_path / "old.npz", **{k: z[k] for k in z.files if k != "states"})
+    old = Enrolment(vocab)
+    old.load(tmp_path / "old.npz")
+    assert [s.words for s in old.sentences] == [s.words for s in e.sentences]
+    assert all(not s.states for s in old.sentences)
 
 
 def test_a_broken_file_of_read_sentences_is_one_sentence_naming_it(tmp_path, vocab):
@@ -88,6 +110,14 @@ def test_a_broken_voice_file_is_one_sentence_naming_it(tmp_path):
     bad.write_bytes(b"s3\nendhdr\n\x00\x01")
     with pytest.raises(SpeechError, match="user-3.means: not a Gaussian parameter file"):
         Voice.read(bad)
+
+
+def test_broken_mixture_weights_are_one_sentence_naming_them(tmp_path, enrolled):
+    means = tmp_path / "user-3.means"
+    means.write_bytes(enrolled.read_bytes())
+    weights_file(means).write_bytes(weights_file(enrolled).read_bytes()[:5000])
+    with pytest.raises(SpeechError, match=r"user-3.sendump: not a file of mixture weights"):
+        Voice.read(means)
 
 
 def test_too_little_speech_is_refused_with_how_much_is_needed(vocab):

@@ -16,10 +16,17 @@ and mixture weights for each of its 5126 tied states.  From the read sentences:
 4. each Gaussian's mean then moves on towards the average of the frames it was given, as far
    as its share of them warrants (maximum a posteriori, Gauvain and Lee 1994: ``(tau m +
    sum x) / (tau + n)``), so that well-heard Gaussians fit this voice and the others keep the
-   transformed mean.
+   transformed mean;
+5. the mixture weights of each tied state heard move the same way towards how this voice
+   uses the codebook in it (``(tau_w w + counts) / (tau_w + n)``).  For that, pocketsphinx
+   aligns the words a second time, state by state: which of the 5126 tied states (triphone
+   states) each frame is.  The Gaussians are shared by all the states of a phone; the weights
+   are what tells "B" from "P" or "T" from "C", so they are where the voice's own sounds are
+   learnt (held-out commands at 10 dB: intent errors 9 -> 7 of 330, WER 3.6 -> 3.0 %).
 
-The result is a means file in the model's own format (:class:`Voice`); pocketsphinx reads it
-through its ``mean`` option, and :meth:`.stt.PocketsphinxRecognizer.use_voice` loads it.
+The result is a means file in the model's own format (:class:`Voice`) and the weights beside
+it, as the model's ``sendump``; pocketsphinx reads them through its ``mean`` and ``sendump``
+options, and :meth:`.stt.PocketsphinxRecognizer.use_voice` loads them.
 """
 
 from __future__ import annotations
@@ -27,7 +34,7 @@ from __future__ import annotations
 import random
 import struct
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -36,29 +43,41 @@ from .domain import LETTERS, Domain
 from .errors import SpeechError
 from .stt import dithered
 from .vocab import Vocabulary, model_path
+from .voices import weights_file
 
 STREAMS = 3
 DIM = 13
 MIN_FRAMES = 1000               # 10 s of speech: less gives a model worse than none
 TAU = 1.0                       # frames' worth of trust in the transformed mean (MAP prior)
+TAU_WEIGHTS = 100.0             # frames' worth of trust in a state's mixture weights: 20 and
+                                # 400 were no better on held-out commands (RESULTS.md)
 KEEP = 300                      # the most recent sentences a voice is learnt from
 _SKIP = {"SIL", "+NSN+", "+SPN+"}
 _MAGIC = 0x11223344
 SHAPE = (42, 128, STREAMS * DIM)    # the bundled model's means: codebooks, densities, values
+_LOG_STEP = 1024 * np.log(1.0001)   # a sendump value is -log(weight) in these steps
 
 
 @dataclass(frozen=True)
 class Voice:
-    """One person's adapted Gaussian means, (codebook, density, 39)."""
+    """One person's adapted Gaussian means, (codebook, density, 39), and mixture weights as
+    natural logs, (stream, density, tied state), or None for the model's own."""
 
     means: np.ndarray
     frames: int = 0             # speech frames they were estimated from
     sentences: int = 0
+    weights: np.ndarray | None = None
 
     def write(self, path: str | Path) -> Path:
-        """A Sphinx-3 parameter file, as the model's own ``means``."""
+        """A Sphinx-3 parameter file, as the model's own ``means``, and the weights beside it
+        (:func:`weights_file`); the path of the means."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
+        weights = weights_file(path)
+        if self.weights is None:
+            weights.unlink(missing_ok=True)
+        else:                                    # first: a recogniser loads both once the means are there
+            _write_sendump(weights, self.weights)
         n_cb, n_den, _ = self.means.shape
         body = self.means.reshape(n_cb, n_den, STREAMS, DIM).transpose(0, 2, 1, 3).astype("<f4")
         header = (f"s3\nversion 1.0\nsentences {self.sentences}\nframes {self.frames}\n"
@@ -85,7 +104,12 @@ class Voice:
         counts = {k: header.get(k, "0").strip() for k in ("frames", "sentences")}
         if not all(v.isdigit() for v in counts.values()):
             raise SpeechError(f"{path}: the header's frames and sentences are not counts")
-        return cls(means, int(counts["frames"]), int(counts["sentences"]))
+        weights = None
+        if weights_file(path).is_file():
+            weights = _sendump(weights_file(path), like[1])
+            if weights.shape[:2] != (STREAMS, like[1]):
+                raise SpeechError(f"{weights_file(path)}: weights of shape {weights.shape}")
+        return cls(means, int(counts["frames"]), int(counts["sentences"]), weights)
 
 
 def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
@@ -123,21 +147,45 @@ def _s3(path: Path) -> tuple[np.ndarray, dict[str, str]]:
         .astype(np.float64), header
 
 
-def _sendump(path: Path, n_den: int) -> np.ndarray:
-    """The mixture weights as natural-log values, (stream, density, senone)."""
-    data = path.read_bytes()
+def _sendump_header(data: bytes) -> int:
+    """Where the header of a sendump file ends: strings, until one of length 0."""
     p = 0
-    while True:                                # header strings, until one of length 0
+    while True:
         n = struct.unpack("<i", data[p:p + 4])[0]
+        if not 0 <= n < 1000:
+            raise ValueError("no header")
         p += 4 + n
         if n == 0:
-            break
-    rows, senones = struct.unpack("<2i", data[p:p + 8])
+            return p
+
+
+def _sendump(path: Path, n_den: int) -> np.ndarray:
+    """The mixture weights as natural-log values, (stream, density, senone); a SpeechError
+    names the file if it is not one."""
+    data = path.read_bytes()
+    try:
+        p = _sendump_header(data)
+        rows, senones = struct.unpack("<2i", data[p:p + 8])
+        if len(data) != p + 8 + STREAMS * rows * senones:
+            raise ValueError(f"{len(data)} bytes for {rows} weights of {senones} states")
+    except (ValueError, struct.error) as exc:
+        raise SpeechError(f"{path}: not a file of mixture weights ({exc})") from None
     if rows != n_den:
         raise SpeechError(f"{path}: {rows} mixture weights a state, the means have {n_den}")
-    w = np.frombuffer(data[p + 8:p + 8 + STREAMS * rows * senones], np.uint8)
+    w = np.frombuffer(data[p + 8:], np.uint8)
     # each value is -log(p) in units of 1024 log-base-1.0001 steps
-    return -1024 * np.log(1.0001) * w.reshape(STREAMS, rows, senones).astype(np.float64)
+    return -_LOG_STEP * w.reshape(STREAMS, rows, senones).astype(np.float64)
+
+
+def _write_sendump(path: Path, logw: np.ndarray) -> None:
+    """Mixture weights (natural logs, (stream, density, senone)) as a sendump file, with the
+    bundled model's header."""
+    model = (model_path("en-us/en-us") / "sendump").read_bytes()
+    head = model[:_sendump_header(model)]
+    q = np.clip(np.round(-logw / _LOG_STEP), 0, 255).astype(np.uint8)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_bytes(head + struct.pack("<2i", *logw.shape[1:]) + q.tobytes())
+    tmp.replace(path)
 
 
 def _ciphones(path: Path) -> list[str]:
@@ -239,6 +287,8 @@ def features(cep: np.ndarray) -> np.ndarray:
 class _Sentence:
     feats: np.ndarray
     words: list[tuple[list[int], int, int]]    # phone codebooks, first frame, end frame
+    # tied state, its codebook, first frame, end frame: the voice's frames, no silence
+    states: list[tuple[int, int, int, int]] = field(default_factory=list)
 
 
 def _frames(sentences: list[_Sentence]) -> int:
@@ -261,6 +311,10 @@ class Enrolment:
         self.work = tempfile.TemporaryDirectory(prefix="rosa-enrol-")
         self.decoder = Decoder(loglevel="FATAL", hmm=str(model_path("en-us/en-us")),
                                dict=str(vocab.dictionary), lm=str(vocab.lm), mfclogdir=self.work.name)
+        # The state by state alignment fails on 4 sentences in 10 after the word alignment of
+        # pocketsphinx's best path (a phone of one frame), so it has a decoder of its own.
+        self.states = Decoder(loglevel="FATAL", hmm=str(model_path("en-us/en-us")),
+                              dict=str(vocab.dictionary), lm=str(vocab.lm), bestpath=False)
         self.pron: dict[str, list[str]] = {}
         for line in vocab.dictionary.read_text(encoding="utf-8").splitlines():
             word, _, phones = line.partition(" ")
@@ -295,9 +349,38 @@ class Enrolment:
             first, end = s.start_frame, min(s.end_frame + 1, len(feats))
             if end > first:
                 spans.append(([self.model.phones[p] for p in phones], first, end))
-        self.sentences.append(_Sentence(feats, spans))
+        self.sentences.append(_Sentence(feats, spans, self._states(raw, " ".join(words), len(feats))))
         del self.sentences[:-KEEP]
         return True
+
+    def _states(self, raw: bytes, text: str, frames: int) -> list[tuple[int, int, int, int]]:
+        """The tied state of each frame of the voice; none if pocketsphinx cannot align it."""
+        d = self.states
+        try:
+            d.set_align_text(text)
+            d.start_utt()
+            d.process_raw(raw, full_utt=True)
+            d.end_utt()
+            if d.hyp() is None:
+                return []
+            d.set_alignment()
+            d.start_utt()
+            d.process_raw(raw, full_utt=True)
+            d.end_utt()
+            alignment = d.get_alignment()
+            # the flat lists only: iterating a phone's states crashes pocketsphinx 5.0
+            phones = [(p.name, p.start, p.start + p.duration) for p in alignment.phones()]
+            states = [(int(s.name), s.start, s.start + s.duration) for s in alignment.states()]
+        except RuntimeError:
+            return []
+        out, k = [], 0
+        for senone, first, end in states:
+            while k < len(phones) and phones[k][2] <= first:
+                k += 1
+            cb = self.model.phones.get(phones[k][0]) if k < len(phones) else None
+            if cb is not None and cb not in self.model.silent and min(end, frames) > first:
+                out.append((senone, cb, first, min(end, frames)))
+        return out
 
     @property
     def frames(self) -> int:
@@ -310,13 +393,15 @@ class Enrolment:
         path.parent.mkdir(parents=True, exist_ok=True)
         kept = list(self.sentences)
         spans = [(i, first, end, phones) for i, s in enumerate(kept) for phones, first, end in s.words]
+        states = [(i, *st) for i, s in enumerate(kept) for st in s.states]
         tmp = path.with_name(path.name + ".tmp.npz")
         np.savez_compressed(
             tmp, feats=np.concatenate([s.feats for s in kept]).astype(np.float32) if kept else
             np.zeros((0, STREAMS * DIM), np.float32),
             lengths=np.array([len(s.feats) for s in kept], np.int32),
             spans=np.array([(i, a, b, len(p)) for i, a, b, p in spans], np.int32).reshape(-1, 4),
-            phones=np.array([x for *_, p in spans for x in p], np.int32))
+            phones=np.array([x for *_, p in spans for x in p], np.int32),
+            states=np.array(states, np.int32).reshape(-1, 5))
         tmp.replace(path)
         return path
 
@@ -326,20 +411,28 @@ class Enrolment:
             with np.load(path) as z:
                 feats, lengths, spans, phones = (z["feats"].astype(np.float64), z["lengths"],
                                                  z["spans"], z["phones"])
+                # files from before the weights were learnt have no states
+                states = z["states"] if "states" in z.files else np.zeros((0, 5), np.int32)
             starts = np.concatenate([[0], np.cumsum(lengths)])
             sentences = [_Sentence(feats[a:b], []) for a, b in zip(starts[:-1], starts[1:])]
             k = 0
             for i, first, end, n in spans:
                 sentences[i].words.append((phones[k:k + n].tolist(), int(first), int(end)))
                 k += n
+            for i, senone, cb, first, end in states:
+                if not (0 <= cb < len(self.model.means) and 0 <= senone < self.model.logw.shape[2]
+                        and 0 <= first < end <= len(sentences[i].feats)):
+                    raise ValueError(f"a state {(senone, cb, first, end)} the model does not have")
+                sentences[i].states.append((int(senone), int(cb), int(first), int(end)))
             if feats.shape[1:] != (STREAMS * DIM,) or int(starts[-1]) != len(feats):
                 raise ValueError("the features do not add up")
         except (OSError, KeyError, ValueError, IndexError, TypeError) as exc:
             raise SpeechError(f"{path}: not a file of read sentences ({exc})") from None
         self.sentences = (sentences + self.sentences)[-KEEP:]
 
-    def adapt(self, passes: int = 2, tau: float = TAU) -> Voice:
-        """This person's means: ``passes`` of the linear transform, then the MAP step."""
+    def adapt(self, passes: int = 2, tau: float = TAU, tau_weights: float = TAU_WEIGHTS) -> Voice:
+        """This person's means: ``passes`` of the linear transform, then the MAP step; then
+        the mixture weights of the states heard, with those means."""
         if self.frames < MIN_FRAMES:
             raise SpeechError(f"too little speech to adapt to: {self.frames / 100:.1f} s in "
                               f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
@@ -355,7 +448,24 @@ class Enrolment:
         for f in range(STREAMS):
             s = slice(DIM * f, DIM * f + DIM)
             out[:, :, s] = (tau * means[:, :, s] + sx[f]) / (tau + occ[f])[..., None]
-        return Voice(out, _frames(sentences), len(sentences))
+        return Voice(out, _frames(sentences), len(sentences), self._weights(sentences, out, tau_weights))
+
+    def _weights(self, sentences: list[_Sentence], means: np.ndarray, tau: float) -> np.ndarray | None:
+        """The mixture weights moved towards the frames of each state (MAP, as the means)."""
+        m = self.model
+        counts = np.zeros(m.logw.shape)                       # (stream, density, state)
+        for s in sentences:
+            if not s.states:
+                continue
+            g = m.gaussians(s.feats, means)
+            for senone, cb, first, end in s.states:
+                for f in range(STREAMS):
+                    a = g[f, first:end, cb, :] + m.logw[f][:, senone]
+                    counts[f, :, senone] += np.exp(a - _logsumexp(a, axis=1)[:, None]).sum(axis=0)
+        if not counts.any():
+            return None
+        n = counts.sum(axis=1, keepdims=True)
+        return np.log(np.maximum((tau * np.exp(m.logw) + counts) / (tau + n), 1e-7))
 
     def _statistics(self, sentences: list[_Sentence], means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each Gaussian's share of the frames and the sum of its frames, per stream."""

@@ -36,6 +36,7 @@ import numpy as np
 
 from .errors import SpeechError
 from .vocab import Vocabulary, model_path
+from .voices import weights_file
 
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
 _BLOCK = 960                                    # bytes: 480 samples, 30 ms
@@ -116,9 +117,9 @@ class PocketsphinxRecognizer:
             raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
 
     def use_voice(self, voice: Path | None, reload: bool = False) -> None:
-        """Decode with a person's adapted means (:mod:`.adapt`), or the model's own, from the
-        next segment on; the cepstral mean learnt so far (the microphone's) carries over.
-        ``reload``: read the file again even if it is the one in use."""
+        """Decode with a person's adapted means and mixture weights (:mod:`.adapt`), or the
+        model's own, from the next segment on; the cepstral mean learnt so far (the
+        microphone's) carries over.  ``reload``: read the file again even if it is the one in use."""
         if voice == self.voice and not reload:
             return
         config = dict(self.config)
@@ -126,6 +127,8 @@ class PocketsphinxRecognizer:
             if not Path(voice).is_file():
                 raise SpeechError(f"no voice at {voice}")
             config["mean"] = str(voice)
+            if weights_file(voice).is_file():
+                config["sendump"] = str(weights_file(voice))
         decoder = self._decoder(config)
         if self.segments:
             decoder.set_cmn(self.decoder.get_cmn())

@@ -1,7 +1,7 @@
 """Where each person's voice adaptation (:mod:`.adapt`) is kept, beside the user store that
 WS1 and WS2 share: ``$XDG_DATA_HOME/rosa/voices`` (else ``~/.local/share/rosa/voices``)
-holds ``user-<id>.means``, the adapted model, and ``user-<id>.sentences.npz``, what it was
-learnt from."""
+holds ``user-<id>.means`` and ``user-<id>.sendump``, the adapted model, and
+``user-<id>.sentences.npz``, what it was learnt from."""
 
 from __future__ import annotations
 
@@ -17,6 +17,11 @@ def default_folder() -> Path:
 
 def voice_file(folder: Path, user_id: int) -> Path:
     return folder / f"user-{int(user_id)}.means"
+
+
+def weights_file(means: str | Path) -> Path:
+    """Where a voice's mixture weights are kept: beside its means, as ``.sendump``."""
+    return Path(means).with_suffix(".sendump")
 
 
 def sentences_file(folder: Path, user_id: int) -> Path:
