@@ -286,3 +286,11 @@ def test_token_features_come_in_one_order_whatever_the_hash_seed():
     last = token_features("put the white box on the black cube".split())[-1]
     after = [f for f in last if f.startswith("after=")]
     assert after == sorted(after) and len(after) == len(set(after)) == 6
+
+
+def test_a_spot_on_a_side_the_operation_cannot_point_at_is_dropped(nlu):
+    # misheard as "i want to the position ...": tagged as if "the block" were pointed at, but
+    # what "position" places is in the gripper; only where it goes can be pointed at
+    u = nlu("i want to the position the block here thanks")
+    assert u.name == "place_spot"
+    assert u.entities["source"]["position"] is None and u.entities["destination"]["position"] == "spot"

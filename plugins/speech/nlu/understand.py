@@ -39,6 +39,8 @@ from .softmax import SoftmaxModel
 UNKNOWN = "unknown"
 _RECENT = 64                     # texts whose results are kept
 _SIDE_POSITION = {"gripper": list(IN_GRIPPER), "user": list(WITH_USER)}
+_POINTING = {(False, False): "none", (True, False): "source", (False, True): "destination",
+             (True, True): "both"}
 
 
 def empty_cube() -> dict[str, Any]:
@@ -114,11 +116,21 @@ class Understanding:
         if best not in self.domain.operations:
             return Understood(best, round(conf, 3), {}, text)
         entities = self.entities(words, best, tags)
-        pointing = {(False, False): "none", (True, False): "source", (False, True): "destination",
-                    (True, True): "both"}[(entities["source"]["position"] == SPOT,
-                                           entities["destination"]["position"] == SPOT)]
-        name = self.variants.get((best, pointing)) or self.variants.get((best, "none"), best)
-        return Understood(name, round(conf, 3), entities, text)
+        return Understood(self.pointed(best, entities), round(conf, 3), entities, text)
+
+    def pointed(self, operation: str, entities: dict[str, Any]) -> str:
+        """The intent of ``operation`` with the sides pointed at ("spot"); a side the operation
+        cannot point at ("put the block here": what it places is in the gripper) loses its
+        spot, so that name and entities agree."""
+        spots = [r for r in ("source", "destination") if entities[r]["position"] == SPOT]
+        for drop in ([], *([r] for r in spots), spots):    # drop as few as will do
+            kept = tuple(r in spots and r not in drop for r in ("source", "destination"))
+            name = self.variants.get((operation, _POINTING[kept]))
+            if name is not None:
+                for r in drop:
+                    entities[r]["position"] = None
+                return name
+        return operation
 
     def shapes(self, words: list[str]) -> list[str]:
         """The words as the models see them: a word the domain never uses is ``<oov>``."""
