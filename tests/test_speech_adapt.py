@@ -20,7 +20,7 @@ from rosa.plugins.speech.errors import SpeechError  # noqa: E402
 from rosa.plugins.speech.stt import PocketsphinxRecognizer  # noqa: E402
 from rosa.plugins.speech.testaudio import silence, speak, write_wav  # noqa: E402
 from rosa.plugins.speech.vocab import build  # noqa: E402
-from rosa.plugins.speech.voices import sentences_file, voice_file, weights_file  # noqa: E402
+from rosa.plugins.speech.voices import sentences_file, variances_file, voice_file, weights_file  # noqa: E402
 
 VOICE = "en-029"          # the espeak-ng voice the bundled model hears worst
 HELD_OUT = ["put the black A on the white B", "give me the white O",
@@ -80,6 +80,10 @@ def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
     own = AcousticModel().logw
     moved = np.abs(voice.weights - own).max(axis=(0, 1)) > 0.2
     assert 300 < moved.sum() < 5126, moved.sum()     # the states the readings were heard in
+    # and the variances, beside them too
+    assert variances_file(tmp_path / "copy.means").is_file() and voice.variances.shape == SHAPE
+    assert np.allclose(again.variances, voice.variances, rtol=1e-5)
+    assert np.all(voice.variances > 0.99e-4) and not np.allclose(voice.variances, AcousticModel().var)
 
 
 def test_the_tied_states_read_are_kept_with_the_sentences(tmp_path, vocab):
@@ -112,11 +116,15 @@ def test_a_broken_voice_file_is_one_sentence_naming_it(tmp_path):
         Voice.read(bad)
 
 
-def test_broken_mixture_weights_are_one_sentence_naming_them(tmp_path, enrolled):
+def test_broken_weights_or_variances_are_one_sentence_naming_the_file(tmp_path, enrolled):
     means = tmp_path / "user-3.means"
     means.write_bytes(enrolled.read_bytes())
     weights_file(means).write_bytes(weights_file(enrolled).read_bytes()[:5000])
     with pytest.raises(SpeechError, match=r"user-3.sendump: not a file of mixture weights"):
+        Voice.read(means)
+    weights_file(means).unlink()
+    variances_file(means).write_bytes(b"s3\nendhdr\n\x00\x01")
+    with pytest.raises(SpeechError, match=r"user-3.var: not a Gaussian parameter file"):
         Voice.read(means)
 
 

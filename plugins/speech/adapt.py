@@ -22,11 +22,15 @@ and mixture weights for each of its 5126 tied states.  From the read sentences:
    aligns the words a second time, state by state: which of the 5126 tied states (triphone
    states) each frame is.  The Gaussians are shared by all the states of a phone; the weights
    are what tells "B" from "P" or "T" from "C", so they are where the voice's own sounds are
-   learnt (held-out commands at 10 dB: intent errors 9 -> 7 of 330, WER 3.6 -> 3.0 %).
+   learnt (held-out commands at 10 dB: intent errors 9 -> 7 of 330, WER 3.6 -> 3.0 %);
+6. with the frames' shares from that alignment, each Gaussian's variance moves towards the
+   spread of its frames about its new mean (``(tau_v var + scatter) / (tau_v + n)``): intent
+   errors 7 -> 6, entity error 6.4 -> 5.4 %.
 
-The result is a means file in the model's own format (:class:`Voice`) and the weights beside
-it, as the model's ``sendump``; pocketsphinx reads them through its ``mean`` and ``sendump``
-options, and :meth:`.stt.PocketsphinxRecognizer.use_voice` loads them.
+The result is a means file in the model's own format (:class:`Voice`), and beside it the
+weights, as the model's ``sendump``, and the variances; pocketsphinx reads them through its
+``mean``, ``sendump`` and ``var`` options, and :meth:`.stt.PocketsphinxRecognizer.use_voice`
+loads them.
 """
 
 from __future__ import annotations
@@ -34,7 +38,7 @@ from __future__ import annotations
 import random
 import struct
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +47,7 @@ from .domain import LETTERS, Domain
 from .errors import SpeechError
 from .stt import dithered
 from .vocab import Vocabulary, model_path
-from .voices import weights_file
+from .voices import variances_file, weights_file
 
 STREAMS = 3
 DIM = 13
@@ -51,6 +55,8 @@ MIN_FRAMES = 1000               # 10 s of speech: less gives a model worse than 
 TAU = 1.0                       # frames' worth of trust in the transformed mean (MAP prior)
 TAU_WEIGHTS = 100.0             # frames' worth of trust in a state's mixture weights: 20 and
                                 # 400 were no better on held-out commands (RESULTS.md)
+TAU_VARIANCES = 20.0            # ... in a Gaussian's variance (5 did as well)
+VARIANCE_FLOOR = 1e-4           # pocketsphinx's varfloor
 KEEP = 300                      # the most recent sentences a voice is learnt from
 _SKIP = {"SIL", "+NSN+", "+SPN+"}
 _MAGIC = 0x11223344
@@ -60,30 +66,39 @@ _LOG_STEP = 1024 * np.log(1.0001)   # a sendump value is -log(weight) in these s
 
 @dataclass(frozen=True)
 class Voice:
-    """One person's adapted Gaussian means, (codebook, density, 39), and mixture weights as
-    natural logs, (stream, density, tied state), or None for the model's own."""
+    """One person's adapted Gaussian means and variances, (codebook, density, 39), and
+    mixture weights as natural logs, (stream, density, tied state); None: the model's own."""
 
     means: np.ndarray
     frames: int = 0             # speech frames they were estimated from
     sentences: int = 0
     weights: np.ndarray | None = None
+    variances: np.ndarray | None = None
 
     def write(self, path: str | Path) -> Path:
-        """A Sphinx-3 parameter file, as the model's own ``means``, and the weights beside it
-        (:func:`weights_file`); the path of the means."""
+        """Sphinx-3 parameter files, as the model's own ``means`` and ``variances``, and the
+        weights as its ``sendump`` (:func:`.voices.weights_file`, :func:`.voices.variances_file`);
+        the path of the means."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        weights = weights_file(path)
+        # the means last: a recogniser loads the files beside them once they are there
         if self.weights is None:
-            weights.unlink(missing_ok=True)
-        else:                                    # first: a recogniser loads both once the means are there
-            _write_sendump(weights, self.weights)
-        n_cb, n_den, _ = self.means.shape
-        body = self.means.reshape(n_cb, n_den, STREAMS, DIM).transpose(0, 2, 1, 3).astype("<f4")
+            weights_file(path).unlink(missing_ok=True)
+        else:
+            _write_sendump(weights_file(path), self.weights)
+        if self.variances is None:
+            variances_file(path).unlink(missing_ok=True)
+        else:
+            self._write_gaussians(variances_file(path), self.variances)
+        return self._write_gaussians(path, self.means)
+
+    def _write_gaussians(self, path: Path, values: np.ndarray) -> Path:
+        n_cb, n_den, _ = values.shape
+        body = values.reshape(n_cb, n_den, STREAMS, DIM).transpose(0, 2, 1, 3).astype("<f4")
         header = (f"s3\nversion 1.0\nsentences {self.sentences}\nframes {self.frames}\n"
                   "endhdr\n").encode("ascii")
         counts = struct.pack("<I3i3ii", _MAGIC, n_cb, STREAMS, n_den, DIM, DIM, DIM, body.size)
-        tmp = path.with_suffix(".tmp")
+        tmp = path.with_name(path.name + ".tmp")
         tmp.write_bytes(header + counts + body.tobytes())
         tmp.replace(path)
         return path
@@ -104,12 +119,18 @@ class Voice:
         counts = {k: header.get(k, "0").strip() for k in ("frames", "sentences")}
         if not all(v.isdigit() for v in counts.values()):
             raise SpeechError(f"{path}: the header's frames and sentences are not counts")
-        weights = None
+        weights = variances = None
         if weights_file(path).is_file():
             weights = _sendump(weights_file(path), like[1])
-            if weights.shape[:2] != (STREAMS, like[1]):
-                raise SpeechError(f"{weights_file(path)}: weights of shape {weights.shape}")
-        return cls(means, int(counts["frames"]), int(counts["sentences"]), weights)
+        if variances_file(path).is_file():
+            where = variances_file(path)
+            try:
+                variances = _s3(where)[0]
+            except OSError as exc:
+                raise SpeechError(f"{where}: cannot read the variances: {exc}") from None
+            if variances.shape != like or not np.all(variances > 0):
+                raise SpeechError(f"{where}: not variances for a model of means shaped {like}")
+        return cls(means, int(counts["frames"]), int(counts["sentences"]), weights, variances)
 
 
 def prompts(domain: Domain, n: int = 40, seed: int = 7, letters: list[str] = LETTERS) -> list[str]:
@@ -207,7 +228,7 @@ class AcousticModel:
     def __init__(self, folder: Path | None = None) -> None:
         folder = folder or model_path("en-us/en-us")
         self.means = _s3(folder / "means")[0]
-        self.var = np.maximum(_s3(folder / "variances")[0], 1e-4)  # pocketsphinx's varfloor
+        self.var = np.maximum(_s3(folder / "variances")[0], VARIANCE_FLOOR)
         self.logw = _sendump(folder / "sendump", self.means.shape[1])
         self.phones = {p: i for i, p in enumerate(_ciphones(folder / "mdef"))}
         if len(self.phones) != len(self.means):
@@ -430,9 +451,10 @@ class Enrolment:
             raise SpeechError(f"{path}: not a file of read sentences ({exc})") from None
         self.sentences = (sentences + self.sentences)[-KEEP:]
 
-    def adapt(self, passes: int = 2, tau: float = TAU, tau_weights: float = TAU_WEIGHTS) -> Voice:
+    def adapt(self, passes: int = 2, tau: float = TAU, tau_weights: float = TAU_WEIGHTS,
+              tau_variances: float = TAU_VARIANCES) -> Voice:
         """This person's means: ``passes`` of the linear transform, then the MAP step; then
-        the mixture weights of the states heard, with those means."""
+        the mixture weights of the states heard and the variances, about those means."""
         if self.frames < MIN_FRAMES:
             raise SpeechError(f"too little speech to adapt to: {self.frames / 100:.1f} s in "
                               f"{len(self.sentences)} sentences, at least {MIN_FRAMES / 100:.0f} s needed")
@@ -448,12 +470,30 @@ class Enrolment:
         for f in range(STREAMS):
             s = slice(DIM * f, DIM * f + DIM)
             out[:, :, s] = (tau * means[:, :, s] + sx[f]) / (tau + occ[f])[..., None]
-        return Voice(out, _frames(sentences), len(sentences), self._weights(sentences, out, tau_weights))
+        voice = Voice(out, _frames(sentences), len(sentences))
+        counts, occ, sx, sxx = self._tied(sentences, out)
+        if not counts.any():                   # sentences from before states were kept
+            return voice
+        n = counts.sum(axis=1, keepdims=True)
+        weights = np.log(np.maximum((tau_weights * np.exp(m.logw) + counts) / (tau_weights + n), 1e-7))
+        variances = m.var.copy()
+        for f in range(STREAMS):
+            s = slice(DIM * f, DIM * f + DIM)
+            mu = out[:, :, s]
+            scatter = sxx[f] - 2 * mu * sx[f] + occ[f][..., None] * mu ** 2
+            prior = tau_variances * m.var[:, :, s]
+            variances[:, :, s] = (prior + scatter) / (tau_variances + occ[f])[..., None]
+        return replace(voice, weights=weights, variances=np.maximum(variances, VARIANCE_FLOOR))
 
-    def _weights(self, sentences: list[_Sentence], means: np.ndarray, tau: float) -> np.ndarray | None:
-        """The mixture weights moved towards the frames of each state (MAP, as the means)."""
+    def _tied(self, sentences: list[_Sentence], means: np.ndarray) -> tuple[np.ndarray, ...]:
+        """With the frames aligned to tied states: each state's share of each Gaussian of
+        its codebook (stream, density, state), and each Gaussian's share of the frames, sum
+        and sum of squares, per stream."""
         m = self.model
-        counts = np.zeros(m.logw.shape)                       # (stream, density, state)
+        counts = np.zeros(m.logw.shape)
+        occ = np.zeros((STREAMS,) + means.shape[:2])
+        sx = np.zeros((STREAMS,) + means.shape[:2] + (DIM,))
+        sxx = np.zeros_like(sx)
         for s in sentences:
             if not s.states:
                 continue
@@ -461,11 +501,13 @@ class Enrolment:
             for senone, cb, first, end in s.states:
                 for f in range(STREAMS):
                     a = g[f, first:end, cb, :] + m.logw[f][:, senone]
-                    counts[f, :, senone] += np.exp(a - _logsumexp(a, axis=1)[:, None]).sum(axis=0)
-        if not counts.any():
-            return None
-        n = counts.sum(axis=1, keepdims=True)
-        return np.log(np.maximum((tau * np.exp(m.logw) + counts) / (tau + n), 1e-7))
+                    post = np.exp(a - _logsumexp(a, axis=1)[:, None])      # (frames, density)
+                    x = s.feats[first:end, DIM * f:DIM * f + DIM]
+                    counts[f, :, senone] += post.sum(axis=0)
+                    occ[f, cb] += post.sum(axis=0)
+                    sx[f, cb] += post.T @ x
+                    sxx[f, cb] += post.T @ x ** 2
+        return counts, occ, sx, sxx
 
     def _statistics(self, sentences: list[_Sentence], means: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each Gaussian's share of the frames and the sum of its frames, per stream."""

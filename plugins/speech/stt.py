@@ -36,7 +36,7 @@ import numpy as np
 
 from .errors import SpeechError
 from .vocab import Vocabulary, model_path
-from .voices import weights_file
+from .voices import variances_file, weights_file
 
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
 _BLOCK = 960                                    # bytes: 480 samples, 30 ms
@@ -117,8 +117,8 @@ class PocketsphinxRecognizer:
             raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
 
     def use_voice(self, voice: Path | None, reload: bool = False) -> None:
-        """Decode with a person's adapted means and mixture weights (:mod:`.adapt`), or the
-        model's own, from the next segment on; the cepstral mean learnt so far (the
+        """Decode with a person's adapted means, variances and mixture weights (:mod:`.adapt`),
+        or the model's own, from the next segment on; the cepstral mean learnt so far (the
         microphone's) carries over.  ``reload``: read the file again even if it is the one in use."""
         if voice == self.voice and not reload:
             return
@@ -129,6 +129,8 @@ class PocketsphinxRecognizer:
             config["mean"] = str(voice)
             if weights_file(voice).is_file():
                 config["sendump"] = str(weights_file(voice))
+            if variances_file(voice).is_file():
+                config["var"] = str(variances_file(voice))
         decoder = self._decoder(config)
         if self.segments:
             decoder.set_cmn(self.decoder.get_cmn())

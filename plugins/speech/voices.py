@@ -1,6 +1,6 @@
 """Where each person's voice adaptation (:mod:`.adapt`) is kept, beside the user store that
 WS1 and WS2 share: ``$XDG_DATA_HOME/rosa/voices`` (else ``~/.local/share/rosa/voices``)
-holds ``user-<id>.means`` and ``user-<id>.sendump``, the adapted model, and
+holds ``user-<id>.means``, ``.var`` and ``.sendump``, the adapted model, and
 ``user-<id>.sentences.npz``, what it was learnt from."""
 
 from __future__ import annotations
@@ -22,6 +22,11 @@ def voice_file(folder: Path, user_id: int) -> Path:
 def weights_file(means: str | Path) -> Path:
     """Where a voice's mixture weights are kept: beside its means, as ``.sendump``."""
     return Path(means).with_suffix(".sendump")
+
+
+def variances_file(means: str | Path) -> Path:
+    """Where a voice's variances are kept: beside its means, as ``.var``."""
+    return Path(means).with_suffix(".var")
 
 
 def sentences_file(folder: Path, user_id: int) -> Path:
