@@ -281,10 +281,9 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
     a start-up that is not scored: their latencies are kept apart (``"first"``)."""
     domain = load_domain()
     nlu = nlu_train.load(domain)
-    got: list[tuple[float, str, Any]] = []
-    clock = {"t": 0.0}
+    got: list[tuple[float, str, Any]] = []      # (when published, by perf_counter), topic, message
     c = merged(cfg)
-    pipe = assemble(c, nlu, LETTERS, MicGate(), lambda topic, m: got.append((clock["t"], topic, m)),
+    pipe = assemble(c, nlu, LETTERS, MicGate(), lambda topic, m: got.append((time.perf_counter(), topic, m)),
                     cache / "vocab")
     learner = Learner(Enrolment(pipe.vocab), c["adapt"]["every"], c["adapt"]["min_confidence"]) \
         if online else None
@@ -314,7 +313,7 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
         start = len(got)
         spent_here = 0.0
         for f in frames_of(noisy, t):
-            arrival = clock["t"] = f.t + FRAME_S
+            arrival = f.t + FRAME_S
             n = len(got)
             began = time.perf_counter()
             pipe.process([f])
@@ -322,10 +321,13 @@ def run_stream(items: list[dict[str, Any]], cfg: dict[str, Any], snr: float | No
             spent = time.perf_counter() - began
             spent_here += spent
             # Frames arrive in real time and queue while the pipeline is busy: a message is
-            # out when the frame that made it is done, backlog included.
-            busy = max(busy, arrival) + spent
+            # out when the work on its frame up to its publishing is done, backlog included
+            # (what comes after, such as keeping a command to learn from, delays only the
+            # frames after it).
+            served = max(busy, arrival)
+            busy = served + spent
             if len(got) > n:
-                got[n:] = [(busy, g[1], g[2]) for g in got[n:]]
+                got[n:] = [(served + g[0] - began, g[1], g[2]) for g in got[n:]]
         t += len(clip) / 16000
         pipe.sleep()
         if due["now"]:                     # live, a thread does this while the person goes on
