@@ -334,8 +334,8 @@ class Enrolment:
                                dict=str(vocab.dictionary), lm=str(vocab.lm), mfclogdir=self.work.name)
         # The state by state alignment fails on 4 sentences in 10 after the word alignment of
         # pocketsphinx's best path (a phone of one frame), so it has a decoder of its own.
-        self.states = Decoder(loglevel="FATAL", hmm=str(model_path("en-us/en-us")),
-                              dict=str(vocab.dictionary), lm=str(vocab.lm), bestpath=False)
+        self.state_decoder = Decoder(loglevel="FATAL", hmm=str(model_path("en-us/en-us")),
+                                     dict=str(vocab.dictionary), lm=str(vocab.lm), bestpath=False)
         self.pron: dict[str, list[str]] = {}
         for line in vocab.dictionary.read_text(encoding="utf-8").splitlines():
             word, _, phones = line.partition(" ")
@@ -376,7 +376,7 @@ class Enrolment:
 
     def _states(self, raw: bytes, text: str, frames: int) -> list[tuple[int, int, int, int]]:
         """The tied state of each frame of the voice; none if pocketsphinx cannot align it."""
-        d = self.states
+        d = self.state_decoder
         try:
             d.set_align_text(text)
             d.start_utt()
