@@ -100,6 +100,14 @@ def test_a_known_sentence_is_decoded(nlu):
     assert intent.name == "pick_give" and intent.entities["source"]["letter"] == "C"
 
 
+def test_an_e_after_letter_is_heard_as_e_not_b(nlu):
+    # said "lette-ree": without the linking r the recogniser heard "the letter B"
+    got = run(nlu, np.concatenate([silence(0.3), speak("give me the letter E")]), wake={"required": False})
+    assert finals(got) == ["give me the letter E"]
+    intent = next(m for t, m, _ in got if t == "intent")
+    assert intent.entities["source"]["letter"] == "E"
+
+
 def test_partial_words_are_shown_while_the_user_speaks(nlu):
     audio = np.concatenate([silence(0.3), speak("move the black S over there")])
     got = run(nlu, audio, wake={"required": False})
@@ -359,6 +367,18 @@ def test_frames_carry_the_clock_time():
 def test_speech_audio_can_be_written(tmp_path):
     path = write_wav(tmp_path / "x.wav", speak("hello"))
     assert len(read_wav(path)) > RATE // 4
+
+
+def test_the_dictionary_has_everyday_variants_and_linking_r(tmp_path):
+    from pathlib import Path
+    tiny = Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml"
+    entries = build(load_domain(tiny), ["A", "B"], None, tmp_path / "a").dictionary.read_text().splitlines()
+    assert {"yeah Y AE", "yeah(2) Y EH", "A EY", "A(2) R EY", "B B IY"} <= set(entries)
+    assert not any(e.startswith("B(2)") for e in entries)       # no r before a consonant
+    # the domain's own pronunciation of a word replaces the dictionary's and the variants
+    (tmp_path / "own.yaml").write_text(tiny.read_text() + "pronunciations:\n  yeah: [Y EH AH]\n")
+    own = build(load_domain(tmp_path / "own.yaml"), ["A"], None, tmp_path / "b").dictionary.read_text()
+    assert [e for e in own.splitlines() if e.startswith("yeah")] == ["yeah Y EH AH"]
 
 
 def test_a_word_without_a_pronunciation_is_named_and_leaves_no_files(tmp_path):

@@ -28,6 +28,22 @@ LETTER_PHONES: dict[str, list[str]] = {
     "S": ["EH S"], "T": ["T IY"], "U": ["Y UW"], "V": ["V IY"], "W": ["D AH B AH L Y UW"],
     "X": ["EH K S"], "Y": ["W AY"], "Z": ["Z IY", "Z EH D"],
 }
+# Everyday pronunciations the bundled CMU dictionary lacks ("yeah" as "yeh", "exactly" and
+# "explain" with the vowel of "egg"); a domain's own ``pronunciations`` still replace them.
+MORE_PHONES: dict[str, list[str]] = {
+    "yeah": ["Y EH"], "exactly": ["EH G Z AE K T L IY"], "explain": ["EH K S P L EY N"],
+}
+
+
+def letter_phones(x: str) -> list[str]:
+    """The letter's name, and for a name that starts with a vowel the same after a linking r:
+    "the letter E" is said "lette-ree", so after "letter", "over" or "for" an E is heard as
+    "R IY", which the bare "IY" matches worse than "B IY" does."""
+    names = LETTER_PHONES[x]
+    return names + [f"R {p}" for p in names if p.split()[0] in _VOWELS]
+
+
+_VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
 LM_SENTENCES = 60_000
 # The share of probability the n-gram model keeps for word sequences the templates never make.
 # 0.3 (the earlier setting) left room for "please M up", heard for "please help"; 0.1 cut the
@@ -59,6 +75,8 @@ def pronunciations(words: set[str], letters: list[str], domain: Domain,
     missing = []
     for w in sorted(words):
         phones = domain.pronunciations.get(w) or cmu.get(w.lower())
+        if phones and w not in domain.pronunciations:
+            phones = phones + [p for p in MORE_PHONES.get(w, []) if p not in phones]
         if phones:
             out[w] = phones
         else:
@@ -68,7 +86,7 @@ def pronunciations(words: set[str], letters: list[str], domain: Domain,
                           f"them under `pronunciations:` in {domain.file} (CMU phones, e.g. "
                           f"rosa: [R OW Z AH])")
     for x in letters:
-        out[x] = LETTER_PHONES[x]
+        out[x] = letter_phones(x)
     return out
 
 
@@ -116,7 +134,7 @@ class Vocabulary:
 def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | None = None,
           where: str = "speech") -> Vocabulary:
     """Write (or reuse) the dictionary, grammar and LM for this domain and letter set."""
-    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|4"
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|5"
     key = hashlib.sha256(text.encode()).hexdigest()[:16]
     folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
     words = domain.vocabulary() | set(wake.split() if wake else ())
