@@ -39,6 +39,11 @@ from .vocab import Vocabulary, model_path
 from .voices import variances_file, weights_file
 
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
+# With a person's adapted model the flat search keeps more word ends alive (default 7e-29):
+# held-out commands at 10 dB, intent errors 6 -> 5 of 330 and paraphrases wrong 8 -> 4 of 116.
+# With the model's own means the same beam made more errors (intent 21 -> 23 %) and was
+# slower, so it is not set then (benchmarks/RESULTS.md).
+ADAPTED_SEARCH: dict[str, object] = {"fwdflatwbeam": 1e-40}
 _BLOCK = 960                                    # bytes: 480 samples, 30 ms
 _FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "+NOISE+", "[SPEECH]", "+SPEECH+"}
 
@@ -98,6 +103,7 @@ class PocketsphinxRecognizer:
         self.nbest = nbest
         self.segments = 0
         config |= options
+        self.options = options
         self.model = model
         self.config = config
         self.decoder = self._decoder(config)
@@ -127,6 +133,8 @@ class PocketsphinxRecognizer:
             if not Path(voice).is_file():
                 raise SpeechError(f"no voice at {voice}")
             config["mean"] = str(voice)
+            if self.model == "domain":
+                config |= {k: v for k, v in ADAPTED_SEARCH.items() if k not in self.options}
             if weights_file(voice).is_file():
                 config["sendump"] = str(weights_file(voice))
             if variances_file(voice).is_file():
