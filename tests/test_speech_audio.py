@@ -369,11 +369,11 @@ def test_speech_audio_can_be_written(tmp_path):
     assert len(read_wav(path)) > RATE // 4
 
 
-def test_the_dictionary_has_everyday_variants_and_linking_r(tmp_path):
+def test_the_dictionary_has_everyday_variants_and_linking_glides(tmp_path):
     from pathlib import Path
     tiny = Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml"
     entries = build(load_domain(tiny), ["A", "B"], None, tmp_path / "a").dictionary.read_text().splitlines()
-    assert {"yeah Y AE", "yeah(2) Y EH", "A EY", "A(2) R EY", "B B IY"} <= set(entries)
+    assert {"yeah Y AE", "yeah(2) Y EH", "A EY", "A(2) R EY", "A(3) Y EY", "B B IY"} <= set(entries)
     assert not any(e.startswith("B(2)") for e in entries)       # no r before a consonant
     # the domain's own pronunciation of a word replaces the dictionary's and the variants
     (tmp_path / "own.yaml").write_text(tiny.read_text() + "pronunciations:\n  yeah: [Y EH AH]\n")

@@ -36,11 +36,14 @@ MORE_PHONES: dict[str, list[str]] = {
 
 
 def letter_phones(x: str) -> list[str]:
-    """The letter's name, and for a name that starts with a vowel the same after a linking r:
-    "the letter E" is said "lette-ree", so after "letter", "over" or "for" an E is heard as
-    "R IY", which the bare "IY" matches worse than "B IY" does."""
+    """The letter's name, and for a name that starts with a vowel the same after a linking
+    r or y: "the letter E" is said "lette-ree" and "the A" "thee-yay", so an E after
+    "letter" is heard as "R IY", which the bare "IY" matches worse than "B IY" does."""
     names = LETTER_PHONES[x]
-    return names + [f"R {p}" for p in names if p.split()[0] in _VOWELS]
+    return names + [f"{glide} {p}" for glide in _GLIDES for p in names if p.split()[0] in _VOWELS]
+
+
+_GLIDES = ("R", "Y")
 
 
 _VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
@@ -134,7 +137,7 @@ class Vocabulary:
 def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | None = None,
           where: str = "speech") -> Vocabulary:
     """Write (or reuse) the dictionary, grammar and LM for this domain and letter set."""
-    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|5"
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|6"
     key = hashlib.sha256(text.encode()).hexdigest()[:16]
     folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
     words = domain.vocabulary() | set(wake.split() if wake else ())
