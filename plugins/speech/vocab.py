@@ -1,8 +1,10 @@
 """What the recogniser may hear, generated from the domain file: dictionary, JSGF, n-gram LM.
 
 Pronunciations come from the CMU dictionary that ships inside the ``pocketsphinx`` wheel,
-then from the domain file's ``pronunciations``; letters are written as one capital each and
-get their letter-name pronunciation (``B`` is ``B IY``, never the article ``a``).  The files
+with a few everyday variants it lacks (``MORE_PHONES``), or from the domain file's
+``pronunciations``, which replace both; letters are written as one capital each and
+get their letter-name pronunciation (``B`` is ``B IY``, never the article ``a``), a name
+that starts with a vowel also after a linking r or y (:func:`letter_phones`).  The files
 are written once per (domain, letters, wake phrase) into a cache folder and reused.
 """
 
@@ -35,6 +37,10 @@ MORE_PHONES: dict[str, list[str]] = {
 }
 
 
+_GLIDES = ("R", "Y")
+_VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
+
+
 def letter_phones(x: str) -> list[str]:
     """The letter's name, and for a name that starts with a vowel the same after a linking
     r or y: "the letter E" is said "lette-ree" and "the A" "thee-yay", so an E after
@@ -43,10 +49,6 @@ def letter_phones(x: str) -> list[str]:
     return names + [f"{glide} {p}" for glide in _GLIDES for p in names if p.split()[0] in _VOWELS]
 
 
-_GLIDES = ("R", "Y")
-
-
-_VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
 LM_SENTENCES = 60_000
 # The share of probability the n-gram model keeps for word sequences the templates never make.
 # 0.3 (the earlier setting) left room for "please M up", heard for "please help"; 0.1 cut the
