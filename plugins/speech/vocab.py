@@ -139,7 +139,10 @@ class Vocabulary:
 def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | None = None,
           where: str = "speech") -> Vocabulary:
     """Write (or reuse) the dictionary, grammar and LM for this domain and letter set."""
-    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|6"
+    # everything the files are made from, so that a change to the pronunciations here (not
+    # only to the domain file) writes them anew; the last figure counts changes to the code
+    said = [letter_phones(x) for x in letters], sorted(MORE_PHONES.items())
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|{said}|6"
     key = hashlib.sha256(text.encode()).hexdigest()[:16]
     folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
     words = domain.vocabulary() | set(wake.split() if wake else ())
