@@ -41,9 +41,13 @@ from .voices import variances_file, weights_file
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
 # With a person's adapted model the flat search keeps more word ends alive (default 7e-29):
 # held-out commands at 10 dB, intent errors 6 -> 5 of 330 and paraphrases wrong 8 -> 4 of 116.
-# With the model's own means the same beam made more errors (intent 21 -> 23 %) and was
-# slower, so it is not set then (benchmarks/RESULTS.md).
-ADAPTED_SEARCH: dict[str, object] = {"fwdflatwbeam": 1e-40}
+# Each phone also costs a penalty (``pip``, default 1: none), so that a short consonant model
+# fitted to this voice does not win a few frames of a vowel's onset ("the E" heard as "the B",
+# "letter T" as "letter C"): held-out commands in two enrolment draws, entity error 4.3 -> 3.7
+# and 4.7 -> 3.9 %, paraphrases wrong 10 -> 8 of 232.  With the model's own means either made
+# more errors (the beam: intent 21 -> 23 %; the penalty: entity 37 -> 40 %), so neither is set
+# then (benchmarks/RESULTS.md).
+ADAPTED_SEARCH: dict[str, object] = {"fwdflatwbeam": 1e-40, "pip": 0.1}
 _BLOCK = 960                                    # bytes: 480 samples, 30 ms
 _FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "+NOISE+", "[SPEECH]", "+SPEECH+"}
 
