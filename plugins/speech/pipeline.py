@@ -75,6 +75,7 @@ class SpeechPipeline:
         # the words a command can have right before "and" ("take it from me ‖ and put it ..."):
         # a pick that ends in another ("pick up the A please") cannot be going on
         self.joins = domain.words_before("and")
+        self.ends = {k: domain.final_words(k) for k, v in domain.intents.items() if not v.unknown}
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
         self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
@@ -201,7 +202,7 @@ class SpeechPipeline:
         elif not rest:
             self.ep.complete = heard      # the wake phrase alone
         else:
-            complete = self.is_complete(rest)
+            complete = self.is_complete(rest) and self.ends_as_said(rest)
             if complete:
                 words = len(text.split())
                 wait = self.go_on_pause(words) if self.may_go_on(rest) else self.end_pause(words)
@@ -273,6 +274,14 @@ class SpeechPipeline:
         if last in self.inner.get(u.name, ()):
             return False                  # "place it on": "on" ends only "hold on"
         return not u.entities or not any(self._lacks(u))
+
+    def ends_as_said(self, text: str) -> bool:
+        """Whether the last word ends a command of the intent the words are understood as,
+        so that the pause after it may end the segment early.  The understanding tolerates
+        misheard words ("good up" is a greeting to it), but no greeting ends in "up": that was
+        "pick up the cube ...", cut at its first pause.  An N-best guess is still judged by
+        :meth:`is_complete` alone."""
+        return self._last(text) in self.ends.get(self.nlu(text).name, ())
 
     def _lacks(self, u: Understood) -> tuple[bool, bool]:
         """Whether a cube command still lacks the cube it takes from the table, and the place
