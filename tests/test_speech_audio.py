@@ -220,11 +220,13 @@ def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
 
 def test_words_that_end_no_command_of_their_intent_are_not_cut_at_a_pause(nlu):
     """"pick up the cube ..." misheard so far as "good up" may pass for a greeting, but no
-    greeting ends in "up": the pause after it is not the end."""
+    greeting ends in "up": the pause after such an answer is not the end."""
     pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
     assert pipe.nlu("good up").name == "greet" and not pipe.ends_as_said("good up")
-    assert pipe.ends_as_said("good morning") and pipe.ends_as_said("pick it up")
-    assert pipe.ends_as_said("put the black A on the white B") and pipe.ends_as_said("yes")
+    assert pipe.ends_as_said("good morning") and pipe.ends_as_said("yes")
+    assert pipe.ends_as_said("pick it up") and pipe.ends_as_said("put the black A on the white B")
+    # a cube command may end misheard: it is not made to wait for that
+    assert pipe.ends_as_said("i want that white brick in your gripper")
 
 
 class Marks:

@@ -6,14 +6,14 @@ segment is open it publishes the partial transcript every ``partial_every`` seco
 (``Utterance(final=False)``) so the screen can show the words (5.7.3).  When the voice pauses
 it decodes what it has heard in full and asks whether that is a whole command: a known intent,
 with the cubes and places its operation needs, that does not end in a word no command of
-that intent ends with ("put the", "could you", "place it on").  If so the segment ends after
-a pause measured against the speaker's pace (``pause`` of a word, from the endpointer's
-``quick_silence`` to ``pause_max``), otherwise only after the longer ``silence``, so that
-"put the black A ... on the B" is not cut but "yes" is answered at once.  A whole command
-that only puts a cube into the gripper ("take my cube") may still go on with where the cube
-goes ("... and put it on the B"): it ends after a longer pause at the speaker's pace
-(``go_on``), so a slow speaker's pause before "and" does not cut it.  After a command that
-was not understood the microphone stays open.
+that intent ends with ("put the", "could you", "place it on", a greeting's "good up").  If
+so the segment ends after a pause measured against the speaker's pace (``pause`` of a word,
+from the endpointer's ``quick_silence`` to ``pause_max``), otherwise only after the longer
+``silence``, so that "put the black A ... on the B" is not cut but "yes" is answered at
+once.  A whole command that only puts a cube into the gripper ("take my cube") may still go
+on with where the cube goes ("... and put it on the B"): it ends after a longer pause at the
+speaker's pace (``go_on``), so a slow speaker's pause before "and" does not cut it.  After a
+command that was not understood the microphone stays open.
 """
 
 from __future__ import annotations
@@ -75,7 +75,9 @@ class SpeechPipeline:
         # the words a command can have right before "and" ("take it from me ‖ and put it ..."):
         # a pick that ends in another ("pick up the A please") cannot be going on
         self.joins = domain.words_before("and")
-        self.ends = {k: domain.final_words(k) for k, v in domain.intents.items() if not v.unknown}
+        # per answer (yes, greet, stop ...: no cube operation): the words its sentences end with
+        self.answer_ends = {k: domain.final_words(k) for k, v in domain.intents.items()
+                            if not v.unknown and not v.operation}
         self.voice: Any = None                  # the speaker adaptation asked for
         self.voice_pending = False
         self.reading: tuple[str, Callable[[str, np.ndarray, str], None]] | None = None
@@ -276,12 +278,16 @@ class SpeechPipeline:
         return not u.entities or not any(self._lacks(u))
 
     def ends_as_said(self, text: str) -> bool:
-        """Whether the last word ends a command of the intent the words are understood as,
-        so that the pause after it may end the segment early.  The understanding tolerates
-        misheard words ("good up" is a greeting to it), but no greeting ends in "up": that was
-        "pick up the cube ...", cut at its first pause.  An N-best guess is still judged by
+        """Whether words understood as an answer end as one of its sentences does, so that
+        the pause after them may end the segment early (a cube command: always).  The
+        understanding tolerates misheard words, so "good up" is a greeting to it, but no
+        greeting ends in "up": it was "pick up the cube ...", cut at its first pause.  A cube
+        command has many wordings and may end misheard ("... in your gripper" understood as
+        pointing); making those wait too cost new voices 0.4 s on 3 % more commands and
+        changed no intent (benchmarks/RESULTS.md).  An N-best guess is still judged by
         :meth:`is_complete` alone."""
-        return self._last(text) in self.ends.get(self.nlu(text).name, ())
+        ends = self.answer_ends.get(self.nlu(text).name)
+        return ends is None or self._last(text) in ends
 
     def _lacks(self, u: Understood) -> tuple[bool, bool]:
         """Whether a cube command still lacks the cube it takes from the table, and the place
