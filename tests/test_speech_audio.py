@@ -218,7 +218,7 @@ def test_a_command_that_stops_at_on_is_not_taken_as_pointing(nlu):
     assert not pipe.is_complete("put the black A next to")    # "to" ends only pointing phrases
 
 
-def test_words_that_end_no_command_of_their_intent_are_not_cut_at_a_pause(nlu):
+def test_an_answer_that_ends_as_none_of_its_sentences_is_not_cut_at_a_pause(nlu):
     """"pick up the cube ..." misheard so far as "good up" may pass for a greeting, but no
     greeting ends in "up": the pause after such an answer is not the end."""
     pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
