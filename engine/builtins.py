@@ -134,6 +134,11 @@ class CorePlugin:
         return dict(STANDARD_TOPICS)
 
     @hookimpl
+    def rosa_actuator_topics(self) -> dict[str, Any]:
+        # a robot action in mode abort stops the arm: anyone may send it
+        return {"cube_action": None, "robot_action": lambda action: action.mode == "abort"}
+
+    @hookimpl
     def rosa_actions(self) -> dict[str, ActionSpec]:
         return dict(ACTIONS)
 

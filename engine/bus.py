@@ -15,8 +15,19 @@ from collections.abc import Callable
 from typing import Any, Protocol
 
 from .errors import RosaError
+from .grants import Grants
 
 Subscriber = Callable[[str, Any], None]
+Refused = Callable[[str, str, str], None]     # (topic, source, reason)
+
+QUEUE_LIMIT = 10_000
+"""Messages that may wait on the bus.  A live workstation has a few dozen per tick; a queue
+this long means a source floods it, and what it adds past the limit is dropped (counted,
+and traced once per tick by the loop), except stops, which are never dropped."""
+
+DRAIN_LIMIT = 500
+"""Messages delivered by one drain, so that a burst is spread over ticks instead of
+stopping the loop (each message is a blackboard write, a trace event and chart events)."""
 
 
 class BusError(RosaError):
@@ -57,8 +68,11 @@ class InProcessTransport:
 class Bus:
     """Topic registry plus subscribers; one per workstation, never process-global."""
 
-    def __init__(self, transport: Transport | None = None) -> None:
+    def __init__(self, transport: Transport | None = None, grants: Grants | None = None) -> None:
         self.transport: Transport = transport or InProcessTransport()
+        self.grants = grants or Grants()
+        self.on_refused: Refused | None = None    # set by the workstation: traces refusals
+        self.dropped: dict[str, int] = {}         # topic -> messages dropped, full queue
         self._types: dict[str, type] = {}
         self._subscribers: dict[str, list[Subscriber]] = {}
         self._wildcard: list[Subscriber] = []
@@ -90,8 +104,10 @@ class Bus:
         return f"unknown topic '{topic}'; declared topics: {known}"
 
     # -- publish / subscribe ------------------------------------------------------
-    def publish(self, topic: str, message: Any) -> None:
-        """Queue ``message`` on ``topic`` after checking its type."""
+    def publish(self, topic: str, message: Any, source: str = "") -> bool:
+        """Queue ``message`` on ``topic`` after checking its type and, on an actuator topic,
+        that ``source`` is granted it (:mod:`.grants`).  Returns whether it was queued: a
+        refused message, or one past :data:`QUEUE_LIMIT`, is not (both are reported)."""
         expected = self._types.get(topic)
         if expected is None:
             raise BusError(self._unknown(topic))
@@ -99,7 +115,25 @@ class Bus:
             raise BusError(
                 f"topic '{topic}' carries {expected.__name__}, got {type(message).__name__}"
             )
+        grants = self.grants
+        if grants.stops and grants.is_actuator(topic):
+            if not grants.permits(topic, message, source):
+                if self.on_refused is not None:
+                    self.on_refused(topic, source, grants.refusal(topic, source))
+                return False
+            if grants.is_stop(topic, message):
+                self.transport.send(topic, message)
+                return True
+        if self.transport.pending() >= QUEUE_LIMIT:
+            self.dropped[topic] = self.dropped.get(topic, 0) + 1
+            return False
         self.transport.send(topic, message)
+        return True
+
+    def take_dropped(self) -> dict[str, int]:
+        """What was dropped for a full queue since the last call, by topic."""
+        dropped, self.dropped = self.dropped, {}
+        return dropped
 
     def subscribe(self, topic: str, callback: Subscriber) -> None:
         """Call ``callback(topic, message)`` for each message on ``topic`` ("*": every topic,
@@ -116,11 +150,11 @@ class Bus:
         if callback in subs:
             subs.remove(callback)
 
-    def drain(self, limit: int = 100_000) -> int:
+    def drain(self, limit: int = DRAIN_LIMIT) -> int:
         """Deliver pending messages to subscribers in order; returns how many were delivered.
 
         A message published by a subscriber during the drain waits for the next drain, so
-        one tick cannot loop forever.
+        one tick cannot loop forever; at most ``limit`` are delivered, the rest wait.
         """
         batch = self.transport.receive(min(limit, self.transport.pending()))
         subscribers = self._subscribers

@@ -49,6 +49,27 @@ def rosa_topics() -> dict[str, type]:
 
 
 @hookspec
+def rosa_actuator_topics() -> dict[str, Any]:
+    """Return the topics whose messages act, as ``{topic: stop}``.
+
+    An actuator topic moves something (the robot) or changes who may (a registration).  Only
+    publishers the workstation grants may publish on it (:mod:`rosa.engine.grants`); by
+    default the behaviours and the plugins that declare it in :func:`rosa_publishes`.
+    ``stop`` is ``None`` or a function ``fn(message) -> bool`` telling the messages that
+    stop, which anyone may send, since safety beats authorisation.
+    """
+
+
+@hookspec
+def rosa_publishes() -> list[str]:
+    """Return the actuator topics this plugin publishes on as part of its job.
+
+    They are granted to the plugin unless the workstation's ``grants:`` says otherwise; e.g.
+    the cube logic turns each granted ``cube_action`` into ``robot_action`` messages.
+    """
+
+
+@hookspec
 def rosa_blackboard() -> dict[str, Any]:
     """Return session keys this plugin writes, with initial values: ``{key: value}``.
 

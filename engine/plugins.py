@@ -86,8 +86,9 @@ class PluginContext:
     def blackboard(self):
         return self.runtime.blackboard
 
-    def publish(self, topic: str, message: Any) -> None:
-        self.runtime.bus.publish(topic, message)
+    def publish(self, topic: str, message: Any) -> bool:
+        """Publish as this plugin; on an actuator topic only if the workstation grants it."""
+        return self.runtime.bus.publish(topic, message, f"plugin:{self.name}")
 
     def raise_event(self, name: str, data: Any = None) -> None:
         self.runtime.raise_event(name, data)

@@ -32,6 +32,7 @@ class Registry:
     nodes: dict[str, Any] = field(default_factory=dict)        # node type -> NodeSpec
     topics: dict[str, type] = field(default_factory=dict)
     blackboard: dict[str, Any] = field(default_factory=dict)   # key -> initial value
+    actuators: set[str] = field(default_factory=set)           # topics only grantees publish on
     owners: dict[str, str] = field(default_factory=dict)       # "action:say" -> plugin
 
     def scope_names(self) -> frozenset[str]:
@@ -65,8 +66,10 @@ class Runtime:
         """Queue an internal event for every chart; delivered on this or the next tick."""
         self.events.append((name, data))
 
-    def publish(self, topic: str, message: Any) -> None:
-        self.bus.publish(topic, message)
+    def publish(self, topic: str, message: Any, source: str = "") -> bool:
+        """Publish as ``source`` (``chart:NAME``, ``tree:NAME``, ``plugin:NAME``): actuator
+        topics check it against the workstation's grants."""
+        return self.bus.publish(topic, message, source)
 
 
 @dataclass
@@ -86,8 +89,8 @@ class ActionContext:
     def now(self) -> float:
         return self.runtime.clock.now()
 
-    def publish(self, topic: str, message: Any) -> None:
-        self.runtime.publish(topic, message)
+    def publish(self, topic: str, message: Any) -> bool:
+        return self.runtime.publish(topic, message, self.source)
 
     def raise_event(self, name: str, data: Any = None) -> None:
         self.runtime.raise_event(name, data)

@@ -65,6 +65,7 @@ class Scenario:
     expectations: list[Expectation] = field(default_factory=list)
     end_when: Expr | None = None   # stop early once true, after the last step ...
     settle: float = 0.0            # ... and this long after
+    grants: tuple[str, ...] = ()   # actuator topics its steps may publish on
 
 
 def scenario_overrides(path: str | Path) -> dict:
@@ -83,6 +84,7 @@ def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Sce
     data = read_yaml(path)
     root = Where(str(path), getattr(data, "line", 1))
     Validator(SCENARIO).validate(data, root)
+    grants = _grants(data, root, registry)
     steps: list[Step] = []
     sw = root.child("steps", data.line_of("steps"))
     for i, raw in enumerate(data["steps"]):
@@ -107,7 +109,21 @@ def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Sce
         check_names(end_when, ew, registry)
     settle = (parse_duration(data["settle"], root.child("settle", data.line_of("settle")))
               if "settle" in data else 0.0)
-    return Scenario(data["scenario"], str(path), duration, steps, expectations, end_when, settle)
+    return Scenario(data["scenario"], str(path), duration, steps, expectations, end_when, settle,
+                    tuple(grants))
+
+
+def _grants(data: YDict, root: Where, registry: Registry) -> list[str]:
+    gw = root.child("grants", line_of(data, "grants", root.line))
+    out = []
+    for i, topic in enumerate(data.get("grants") or []):
+        if topic not in registry.actuators:
+            known = sorted(registry.actuators)
+            raise ConfigError(gw.child(i, line_of(data["grants"], i, gw.line)),
+                              f"'{topic}' is not an actuator topic{suggest(topic, known)}; "
+                              f"a scenario may grant itself: {', '.join(known) or 'none'}")
+        out.append(topic)
+    return out
 
 
 def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[Step]:
@@ -182,6 +198,9 @@ class Player:
         self.scenario = scenario
         self.engine = engine
         self.index = 0
+        self.source = f"scenario:{scenario.file}"
+        for topic in scenario.grants:
+            engine.runtime.bus.grants.grant_scenario(topic, scenario.file)
 
     def __call__(self, now: float) -> None:
         steps = self.scenario.steps
@@ -195,7 +214,7 @@ class Player:
                 # sensor's would, unless the step gives one.
                 if getattr(message, "timestamp", None) == 0.0:
                     message = dataclasses.replace(message, timestamp=step.t)
-                runtime.bus.publish(step.topic, message)
+                runtime.bus.publish(step.topic, message, self.source)
             else:
                 runtime.raise_event(step.event)
 

@@ -199,6 +199,11 @@ WORKSTATION: dict[str, Any] = {
                    "additionalProperties": {"type": "string", "x-expected": "a message type name"}},
         "blackboard": {"type": "object", "propertyNames": NAME,
                        "description": "session keys and their initial values"},
+        "grants": {"type": "object", "propertyNames": NAME,
+                   "additionalProperties": {"type": "array", "items": {"type": "string"}},
+                   "description": "actuator topic: who may publish on it (behaviours, or a "
+                                  "plugin name); replaces the default: the behaviours and the "
+                                  "plugins that publish there"},
         "charts": {"type": "array", "items": {"type": "string"},
                    "description": "statechart files, relative to this file"},
         "trees": {"type": "array", "items": {"type": "string"},
@@ -281,6 +286,9 @@ SCENARIO: dict[str, Any] = {
         "plugins": {"type": "object", "additionalProperties": {"type": "object"},
                     "description": "plugin name: config merged over the workstation's, e.g. "
                                    "a throwaway users database"},
+        "grants": {"type": "array", "items": NAME,
+                   "description": "actuator topics this scenario's steps publish on directly "
+                                  "(e.g. cube_action for a study task), granted for its run"},
         "end_when": {**EXPR, "description": "stop early once this is true (after the last one-off step)"},
         "settle": {**DURATION, "description": "run this long after end_when holds (default 0)"},
         "steps": {"type": "array", "items": MESSAGE_STEP},

@@ -26,6 +26,7 @@ KINDS = (
     "action",       # source=chart or tree, data: action, args
     "blackboard",   # source=key, data: value
     "error",        # source=where, data: message
+    "refused",      # source=publisher, data: topic, message (an actuator topic not granted)
     "plugin",       # source=plugin, data: status, message
     "reload",       # source=file, data: ok, message
     "log",          # source=chart or tree, data: text

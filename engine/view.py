@@ -111,6 +111,8 @@ class EventLines:
             return None
         if kind == "error":
             return e.source, Text(f"error: {d.get('message')}", style="red")
+        if kind == "refused":
+            return e.source, Text(f"refused: {d.get('message')}", style="bold red")
         if kind == "plugin":
             where = f" in {d['where']}" if d.get("where") else ""
             return e.source, Text(f"plugin {d.get('status')}{where}: {d.get('message', '')}",

@@ -17,6 +17,7 @@ from .builtins import CORE, CorePlugin
 from .bus import Bus
 from .clock import Clock
 from .errors import ConfigError, ConfigErrors, PluginError, RosaError, Where
+from .grants import BEHAVIOURS, SCENARIO
 from .messages import MESSAGE_TYPES
 from .plugins import PluginContext, PluginHost, resolve_plugin
 from .runtime import SCOPE_NAMES, Registry, Runtime
@@ -88,6 +89,8 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
     host = PluginHost(trace)
     runtime.on_plugin_error = host.fail
     runtime.failed_plugins = host.failed
+    bus.on_refused = lambda topic, source, reason: trace.emit("refused", source or "unknown",
+                                                              topic=topic, message=reason)
 
     entries = _plugins(data, root, host)
     for name, extra in (overrides or {}).items():
@@ -222,6 +225,7 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
                               f"'{key}' is a topic; its latest message is kept under that name already")
         blackboard.declare(key, value)
     registry.blackboard = blackboard.snapshot()
+    _grants(data, root, host, bus, registry)
     _collect(host, "rosa_actions", "action", registry.actions, registry.owners, pw)
     _collect(host, "rosa_conditions", "function", registry.functions, registry.owners, pw)
     _collect(host, "rosa_tree_nodes", "node", registry.nodes, registry.owners, pw)
@@ -234,6 +238,47 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
                              context=PluginContext(entry.name, runtime, base))
         except PluginError as exc:
             raise ConfigError(entry.where, str(exc)) from None
+
+
+def _grants(data: YDict, root: Where, host: PluginHost, bus: Bus, registry: Registry) -> None:
+    """Actuator topics from the plugins, granted by default to the behaviours and to the
+    plugins that publish on them; the workstation's ``grants:`` replaces a topic's list."""
+    pw = root.child("plugins", line_of(data, "plugins", root.line))
+    stops: dict[str, Any] = {}
+    _collect(host, "rosa_actuator_topics", "actuator topic", stops, registry.owners, pw)
+    grants = bus.grants
+    for topic, stop in stops.items():
+        if topic not in registry.topics:
+            raise ConfigError(pw, f"plugin '{registry.owners[f'actuator topic:{topic}']}' marks "
+                                  f"'{topic}' as an actuator topic, but no plugin declares that topic")
+        grants.declare(topic, stop)
+        registry.actuators.add(topic)
+    for name in host.plugins:
+        try:
+            results = host.call_strict(name, "rosa_publishes")
+        except PluginError as exc:
+            raise ConfigError(pw, str(exc)) from None
+        for topic in (t for result in results for t in (result or [])):
+            if not grants.is_actuator(topic):
+                raise ConfigError(pw, f"plugin '{name}' says it publishes on actuator topic "
+                                      f"'{topic}', which no plugin marks as one")
+            grants.grant(topic, [name])
+    gw = root.child("grants", line_of(data, "grants", root.line))
+    publishers = sorted(set(host.plugins) - {CORE}) + [BEHAVIOURS]
+    for topic, names in (data.get("grants") or {}).items():
+        at = _where(data["grants"], topic, gw)
+        if not grants.is_actuator(topic):
+            known = sorted(grants.stops)
+            raise ConfigError(at, f"'{topic}' is not an actuator topic{suggest(topic, known)}; "
+                                  f"actuator topics here: {', '.join(known) or 'none'}")
+        for i, who in enumerate(names):
+            if who not in publishers:
+                hint = (" (a scenario grants itself a topic in its own file: 'grants: [TOPIC]')"
+                        if who == SCENARIO else "")
+                raise ConfigError(_where(names, i, at), f"unknown publisher '{who}'"
+                                  f"{suggest(who, publishers)}; expected one of: "
+                                  f"{', '.join(publishers)}{hint}")
+        grants.replace(topic, names)
 
 
 def _behaviours(loaded: Loaded, root: Where) -> None:

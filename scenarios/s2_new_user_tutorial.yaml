@@ -5,6 +5,9 @@ description: >
   WS2 writing the shared store); the face module now knows her, she is signed in and, on
   this first visit, RoSA runs the tutorial: one voice command and one pointing selection.
   Her progress is stored, and the session ends in ready.
+# The registration step stands in for WS2 writing the shared store: WS1 runs no
+# registration flow, so the scenario grants itself the topic.
+grants: [registration]
 plugins:
   users: {path: ":memory:", seed: [{name: Alice, tutorial: done}]}
 duration: 50s

@@ -3,6 +3,9 @@ description: >
   Paper section 6, task 1, as a CubeAction straight to the cube logic (no speech, no
   gesture): the black T goes from the table to the user's hand (pick-give). With the MuJoCo
   backend the arm really lifts it and sets it down in the hand-over zone.
+# This study task drives the cube logic directly, with nobody signed in: it grants itself
+# cube_action (without this line its steps would be refused).
+grants: [cube_action]
 plugins:
   users: {path: ":memory:"}
 duration: 60s

@@ -1,6 +1,9 @@
 scenario: study task 2 — spell ROSA in alternating colours
 description: >
   Paper section 6, task 2: black R, white O, black S, white A side by side in a row.
+# This study task drives the cube logic directly, with nobody signed in: it grants itself
+# cube_action (without this line its steps would be refused).
+grants: [cube_action]
 plugins:
   users: {path: ":memory:"}
 duration: 120s

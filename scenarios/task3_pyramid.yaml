@@ -2,6 +2,9 @@ scenario: study task 3 — build a 3-2-1 pyramid, black-white-black
 description: >
   Paper section 6, task 3: three black cubes touching in a row, two white ones each across
   two of them, and a black one on top across the two white ones.
+# This study task drives the cube logic directly, with nobody signed in: it grants itself
+# cube_action (without this line its steps would be refused).
+grants: [cube_action]
 plugins:
   users: {path: ":memory:"}
 duration: 180s

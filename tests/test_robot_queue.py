@@ -75,7 +75,8 @@ def test_cube_action_on_the_bus_moves_the_virtual_cube_after_the_robot(tmp_path)
     engine.start()
     bus = engine.runtime.bus
     bus.publish("cube_action", CubeAction(source=CubeMessage(letter="R"),
-                                          destination=CubeMessage(position=(20, 18, 0))))
+                                          destination=CubeMessage(position=(20, 18, 0))),
+                "chart:session")    # as the session's behaviours do
     step(engine, clock, 0.2)
     plans = [e.data["message"].text for e in rec.of("message", "cube_plan")]
     assert plans == ["pick-place the black R at (20, 18)"]
@@ -93,7 +94,8 @@ def test_refused_cube_action_is_published_with_its_reason(tmp_path):
     engine, rec, clock = engine_for(ws)
     engine.start()
     engine.runtime.bus.publish("cube_action", CubeAction(
-        source=CubeMessage(letter="A"), destination=CubeMessage(position=(20, 18, 0))))
+        source=CubeMessage(letter="A"), destination=CubeMessage(position=(20, 18, 0))),
+        "chart:session")
     step(engine, clock, 0.2)
     refused = [e.data["message"] for e in rec.of("message", "cube_refused")]
     assert refused[0].kind == "ambiguous"
@@ -109,6 +111,7 @@ def test_scenario_ends_when_the_robot_is_done_and_settled(tmp_path):
     engine, rec, clock = engine_for(ws)
     path = write(tmp_path, "s.yaml", """
         scenario: move R
+        grants: [cube_action]
         duration: 60s
         end_when: "robot_idle()"
         settle: 2s

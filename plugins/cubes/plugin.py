@@ -53,6 +53,10 @@ class CubesPlugin:
         return {"scene": self.scene.messages() if self.scene else (), "refusal": None}
 
     @hookimpl
+    def rosa_publishes(self) -> list[str]:
+        return ["robot_action"]     # only for the cube actions the workstation granted
+
+    @hookimpl
     def rosa_subscriptions(self) -> list[str]:
         return ["cube_action", "cube", "robot_state", "robot_action"]
 

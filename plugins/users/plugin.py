@@ -176,6 +176,12 @@ class UsersPlugin:
         return {"registration": Registration, "form": FormInput}
 
     @hookimpl
+    def rosa_actuator_topics(self) -> dict[str, Any]:
+        # a registration creates a user who may then command the robot: only a workstation
+        # that runs a registration flow grants it (WS1 does not)
+        return {"registration": None}
+
+    @hookimpl
     def rosa_subscriptions(self) -> list[str]:
         return ["registration"]
 
