@@ -204,6 +204,12 @@ class Engine:
             if not self.runtime.bus.transport.pending():
                 break
             self.runtime.bus.drain()
+        dropped = self.runtime.bus.take_dropped()
+        if dropped:
+            self.runtime.trace.emit("error", "bus", message=(
+                "the bus queue is full: dropped " + ", ".join(
+                    f"{n} on {topic}" for topic, n in sorted(dropped.items()))
+                + " (a source publishes faster than the loop can deliver)"))
         for hook in self.extra_tick:
             hook()
         self.ticks += 1
