@@ -20,6 +20,7 @@ states:
         actions:
           - set: {last_attentive: "=now"}
       intent:
+        guard: "event.name != 'stop'"     # a stop is obeyed from anyone (the safety chart)
         actions:
           - log: "=\"ignored '\" + event.text + \"': nobody is signed in\""
 
@@ -44,6 +45,7 @@ states:
           actions:
             - increment: unknown_faces
       intent:
+        guard: "event.name != 'stop'"
         actions:
           - log: "=\"ignored '\" + event.text + \"': nobody is signed in yet\""
 
@@ -130,7 +132,7 @@ states:
             on:
               intent:
                 target: pointing
-                guard: "is_cube_op(event) and from_session(event)"
+                guard: "is_cube_op(event) and addressed(event)"
                 actions:
                   - say: "Well done, I understood you."
                   - set: {retries: 0}
@@ -161,19 +163,23 @@ states:
               1s: active
 
       active:
-        description: taking commands; stop, cancel and no work in every state below
+        description: >
+          taking commands; stop, cancel and no work in every state below. A stop from anyone
+          is obeyed (the safety chart aborts the robot and says so); here it drops the command.
         initial: ready
         on:
           intent:
-            - guard: "not from_session(event)"
-              actions:
-                - log: "=\"ignored '\" + event.text + \"' from body \" + str(event.speaker) + \": not the signed-in person\""
             - target: ready
               guard: "event.name == 'stop'"
               actions:
-                - publish: {topic: robot_action, message: {mode: abort}}
-                - say: "Stopping."
                 - set: {pending: null, retries: 0}
+            - guard: "unattributed(event)"
+              actions:
+                - log: "=\"ignored '\" + event.text + \"': untagged, and more than one person is attentive\""
+                - say: "=\"I heard '\" + event.text + \"', but more than one person is looking at me and I cannot tell who said it. Only \" + user_name + \" may command me: \" + user_name + \", please say hey rosa again while the others look away.\""
+            - guard: "not from_session(event)"
+              actions:
+                - log: "=\"ignored '\" + event.text + \"' from body \" + str(event.speaker) + \": not the signed-in person\""
             - target: ready
               guard: "event.name in ['cancel', 'no']"
               actions:
@@ -195,8 +201,12 @@ states:
               - screen: {text: "=\"Ready, \" + user_name", icons: [pointing], user: "=user_name"}
             on:
               wake_word:
-                target: listening
-                guard: "from_session(event) and attentive(session_body)"
+                - target: listening
+                  guard: "from_session(event) and attentive(session_body)"
+                - guard: "unattributed(event) and attentive(session_body)"
+                  actions:
+                    - log: "wake word ignored: untagged, and more than one person is attentive"
+                    - say: "=\"I heard hey rosa, but more than one person is looking at me and I cannot tell who said it. Only \" + user_name + \" may command me: \" + user_name + \", please say it again while the others look away.\""
               intent:
                 target: understood
                 guard: "not wake_word_required and from_session(event) and is_cube_op(event) and attentive(session_body)"
@@ -219,11 +229,11 @@ states:
                                user: "=user_name"}
               intent:
                 - target: understood
-                  guard: "from_session(event) and is_cube_op(event)"
+                  guard: "addressed(event) and is_cube_op(event)"
                   actions:
                     - set: {pending: "=command_from(event)", retries: 0}
                 - target: ready
-                  guard: "from_session(event) and event.name == 'unknown'"
+                  guard: "addressed(event) and event.name == 'unknown'"
                   actions:
                     - say: "=\"Sorry, I did not understand '\" + event.text + \"'. You can say for example: give me the black T.\""
 
@@ -253,7 +263,7 @@ states:
             on:
               intent:
                 - target: understood
-                  guard: "from_session(event) and event.name not in ['stop', 'cancel', 'no', 'logout', 'help', 'repeat']"
+                  guard: "addressed(event) and event.name not in ['stop', 'cancel', 'no', 'logout', 'help', 'repeat']"
                   actions:
                     - set: {pending: "=answer(pending, ask_slot, event)"}
               selection:
@@ -280,11 +290,11 @@ states:
             on:
               intent:
                 - target: executing
-                  guard: "from_session(event) and event.name == 'yes'"
+                  guard: "addressed(event) and event.name == 'yes'"
                   actions:
                     - publish: {topic: cube_action, message: "=cube_action(pending)"}
                 - target: ready
-                  guard: "from_session(event) and event.name == 'no'"
+                  guard: "addressed(event) and event.name == 'no'"
                   actions:
                     - say: "OK, I will not do that."
                     - set: {pending: null, retries: 0}

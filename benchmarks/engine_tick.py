@@ -753,7 +753,7 @@ def bench_bus(sizes: Sizes) -> float:
             for _ in range(rounds):
                 for m in messages:
                     publish("attention", m)
-                bus.drain()
+                bus.drain(batch)
             dt = time.perf_counter_ns() - t0
         need(got[0] == rounds * batch, "the subscriber missed messages")
         return rounds * batch / (dt / 1e9)

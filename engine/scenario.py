@@ -329,10 +329,10 @@ class Checker:
 
 def scope_of(engine: Engine) -> Any:
     """What a scenario's expressions see: the blackboard, and ``state`` — the active state
-    of the workstation's chart, or ``{chart: state}`` when it has several."""
+    of the workstation's first chart (its main one, e.g. the session; a chart that runs
+    beside it, such as the safety chart, is checked with a ``state:`` expectation)."""
     states = engine.states()
-    state = next(iter(states.values())) if len(states) == 1 else states
-    return engine.runtime.scope(state=state)
+    return engine.runtime.scope(state=next(iter(states.values()), ""))
 
 
 def _plain(value: Any) -> Any:

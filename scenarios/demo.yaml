@@ -15,7 +15,7 @@ steps:
         identity: 1, name: Alice}}
   - {at: 3.0s, topic: wake_word, message: {text: "hey rosa"}}
   - {at: 3.6s, topic: utterance, message: {text: "put the black", final: false}}
-  - {at: 4.0s, topic: selection, message: {cell: [10, 6]}}
+  - {at: 4.0s, topic: selection, message: {cell: [10, 6], body_id: 1}}
   - {at: 4.2s, topic: utterance, message: {text: "put the black A there", confidence: 0.9, start: 3.4, end: 4.2}}
   - {at: 4.3s, topic: intent,
      message: {name: pick_place, text: "put the black A there", confidence: 0.9,

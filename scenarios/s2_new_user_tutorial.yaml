@@ -25,7 +25,7 @@ steps:
   - {at: 21s, topic: intent, message: {name: pick_give, text: "give me the black t", confidence: 0.9,
        entities: {source: {letter: T, color: black}, destination: {position: [0, 0, 99]}}}}
   # tutorial, step 2: pointing at a cube
-  - {at: 26s, topic: selection, message: {cell: [22, 8]}}
+  - {at: 26s, topic: selection, message: {cell: [22, 8], body_id: 3}}
 expect:
   - {at: 6s, state: {session: unknown_person}}
   - published: {topic: say, match: {text: "Please register at workstation 2"}}

@@ -15,7 +15,7 @@ steps:
         identity: 1, name: Alice}}
   - {at: 3.0s, topic: wake_word, message: {text: "hey rosa"}}
   - {at: 3.5s, topic: spot, message: {point: [0.49, 0.45, 0.0], cell: [20, 18], dwell: 0.5}}
-  - {at: 4.0s, topic: selection, message: {cell: [20, 18]}}
+  - {at: 4.0s, topic: selection, message: {cell: [20, 18], body_id: 1}}
   - {at: 4.6s, topic: utterance, message: {text: "place the black cube a here", start: 3.3, end: 4.6}}
   - {at: 4.7s, topic: intent, message: {name: pick_place_spot, text: "place the black cube a here",
        confidence: 0.91, entities: {source: {letter: A, color: black}, destination: {position: spot}}}}

@@ -15,7 +15,7 @@ steps:
        {box: [300, 120, 380, 210], landmarks: [[320, 150], [360, 150], [340, 170], [325, 190], [355, 190]],
         identity: 1, name: Alice}}
   - {at: 3.0s, topic: wake_word, message: {text: "hey rosa"}}
-  - {at: 3.2s, topic: selection, message: {cell: [24, 18]}}
+  - {at: 3.2s, topic: selection, message: {cell: [24, 18], body_id: 1}}
   - {at: 4.2s, topic: intent, message: {name: pick_place_spot, text: "put the black s there", confidence: 0.9,
        entities: {source: {letter: S, color: black}, destination: {position: spot}}}}
 expect:

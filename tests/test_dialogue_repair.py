@@ -86,7 +86,7 @@ def test_a_pointed_answer_completes_the_pending_command(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick_place_spot", "put the black a there",
                                           source={"letter": "A", "color": "black"},
                                           destination={"position": "spot"})
-             + "  - {at: 8s, topic: selection, message: {cell: [20, 18]}}\n")
+             + "  - {at: 8s, topic: selection, message: {cell: [20, 18], body_id: 1}}\n")
     run(tmp_path, steps + "expect:\n  - {at: 7s, state: {session: signed_in.active.asking}}\n"
                           "  - {expr: \"cube_position('A', 'black') == [20, 18, 1]\"}\n")
 
@@ -115,7 +115,7 @@ def test_give_me_the_block_gives_what_the_gripper_holds(tmp_path):
 
 
 def test_give_me_the_block_otherwise_takes_the_one_pointed_at(tmp_path):
-    steps = (WAKE.format(t="3s") + "  - {at: 3.6s, topic: selection, message: {cell: [26, 8]}}\n"
+    steps = (WAKE.format(t="3s") + "  - {at: 3.6s, topic: selection, message: {cell: [26, 8], body_id: 1}}\n"
              + intent("4s", "give", "give me the block", source={"position": "spot"},
                       destination={"position": [0, 0, 99]}))
     run(tmp_path, steps + "expect:\n  - {expr: \"cube_position('S', 'black') == [0, 0, 99]\"}\n")

@@ -52,7 +52,7 @@ def error_of(path):
 
 
 # -- each kind loads -----------------------------------------------------------------
-
+def test_shipped_ws1_loads_with_its_charts_and_trees():
 def test_shipped_ws1_loads_with_its_chart_and_trees():
     loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
     assert [c.name for c in loaded.charts] == ["session"]

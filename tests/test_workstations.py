@@ -57,7 +57,7 @@ def test_registered_at_ws2_known_at_ws1_each_with_its_own_session(tmp_path):
 
     run([ws2, ws1], 3.0, at_ws2)
     assert ws2[0].states() == {"registration": "form"}
-    assert ws1[0].states() == {"session": "idle"}                 # nobody at WS1
+    assert ws1[0].states()["session"] == "idle"                 # nobody at WS1
     ws2[0].runtime.bus.publish("form", FormInput(field="hand", value="left"))
     ws2[0].runtime.bus.publish("form", FormInput(field="name", value="Carol"))
     run([ws2], 1.0, at_ws2)
@@ -75,7 +75,7 @@ def test_registered_at_ws2_known_at_ws1_each_with_its_own_session(tmp_path):
     carol = store.by_name("Carol")
     assert carol.preferred_hand == "left"
     assert store.identify(EMBEDDING, 0.9)[0] == carol.id          # her face, all three views
-    assert ws1[0].states() == {"session": "idle"}                 # WS1's session is its own
+    assert ws1[0].states()["session"] == "idle"                 # WS1's session is its own
 
     def at_ws1(engine, now, k):
         if engine.loaded.name != "ws1":

@@ -10,6 +10,12 @@ plugins:
     config: {backend: mujoco, scene: ../scenes/ws1_table.yaml}
   - use: users
   - use: interaction
+# Who may publish on actuator topics (anyone may send a stop). This is the default, written
+# out so that a reader sees it: the session's behaviours, and the cube logic for the robot
+# actions of the cube actions they send.
+grants:
+  cube_action: [behaviours]
+  robot_action: [behaviours, cubes]
 blackboard:
   # the session
   user: null
@@ -35,6 +41,7 @@ blackboard:
   max_retries: 2                # a question is asked at most 1 + max_retries times
 charts:
   - ../behaviours/active_session.yaml
+  - ../behaviours/safety.yaml           # "stop" from anyone aborts the robot
 trees:
   - ../behaviours/fusion.yaml
   - ../behaviours/presence.yaml

@@ -42,9 +42,12 @@ class People:
     def see_attention(self, att: Attention, now: float) -> None:
         self.attention[att.person_id] = (now, att)
 
-    def see_selection(self, sel: Selection, now: float, keep: float = 30.0) -> None:
-        self.selections.append((now, sel))
-        self.selections = [(t, s) for t, s in self.selections if now - t <= keep]
+    def see_selection(self, sel: Selection, at: float, keep: float = 30.0) -> None:
+        """Record ``sel`` as made at time ``at`` (its own timestamp); kept in time order."""
+        self.selections.append((at, sel))
+        latest = max(t for t, _ in self.selections)
+        self.selections = sorted(((t, s) for t, s in self.selections if latest - t <= keep),
+                                 key=lambda ts: ts[0])
 
     def body_of(self, face: Face | None, now: float) -> int:
         """The tracked body whose box overlaps the face box most, or -1."""
@@ -74,9 +77,9 @@ class People:
     def selection_between(self, t0: float, t1: float, body: int = -1) -> Selection | None:
         """The latest selection made in ``[t0, t1]`` by ``body`` (or anyone if -1)."""
         hits = [s for t, s in self.selections
-                if t0 - 1e-9 <= t <= t1 + 1e-9 and (body < 0 or s.body_id in (-1, body))]
+                if t0 - 1e-9 <= t <= t1 + 1e-9 and (body < 0 or s.body_id == body)]
         return hits[-1] if hits else None
 
     def selections_after(self, t0: float, body: int = -1) -> list[Selection]:
         return [s for t, s in self.selections
-                if t >= t0 - 1e-9 and (body < 0 or s.body_id in (-1, body))]
+                if t >= t0 - 1e-9 and (body < 0 or s.body_id == body)]

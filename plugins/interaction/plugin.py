@@ -5,15 +5,19 @@ functions for guards and arguments:
 
 - people: ``body_of(face)`` (the body whose box overlaps the face most), ``attentive(id)``,
   ``attentive_count()``, ``from_session(message)`` (an intent's speaker or a selection's
-  body is the signed-in person);
+  body is the signed-in person), ``unattributed(message)`` (untagged, and others are
+  attentive: nobody can tell who spoke), ``addressed(message)`` (the signed-in person's, or
+  untagged while they are attentive and the robot listens to them alone);
 - pointing: ``selection_near(t, before, after)`` (the latest selection of the session's
   person in that window around time t, as ``[x, y]``), ``selections_after(t)``;
 - commands (see ``fusion``): ``command_from(intent)``, ``is_cube_op``, ``needs_spot``,
   ``unspecified``, ``fill``, ``put``, ``answer``, ``low_confidence``, ``cube_action``,
   ``describe``, ``which``, ``slot_of``.
 
-Selections are only recorded from the signed-in person (blackboard ``session_body``) and not
-while ``gesture_paused`` is true (the robot is moving, paper 5.8.1).
+Selections are only recorded from the signed-in person (blackboard ``session_body``), timed by
+their own timestamps, and not while ``gesture_paused`` is true (the robot is moving, paper
+5.8.1); one that does not say whose pointing it is, or is someone else's, is logged and
+ignored.
 """
 
 from __future__ import annotations
@@ -57,14 +61,22 @@ class InteractionPlugin:
             self.people.see_attention(message, now)
         elif topic == "selection":
             bb = self.context.blackboard
-            session = bb.get("session_body", -1)
+            session = self._session()
+            where = tuple(message.cell)
             if bb.get("gesture_paused"):
-                self.context.log(f"selection at {tuple(message.cell)} ignored: the robot is moving")
-            elif session is not None and session >= 0 and message.body_id not in (-1, session):
-                self.context.log(f"selection by body {message.body_id} ignored: "
-                                 f"not the signed-in person (body {session})")
+                self.context.log(f"selection at {where} ignored: the robot is moving")
+            elif message.body_id < 0:
+                self.context.log(f"selection at {where} ignored: it does not say whose pointing "
+                                 "it is (a Selection carries the body it came from)")
+            elif session < 0:
+                self.context.log(f"selection at {where} by body {message.body_id} ignored: "
+                                 "nobody is signed in")
+            elif message.body_id != session:
+                self.context.log(f"selection by body {message.body_id} ignored: not the "
+                                 f"signed-in person (body {session}); it was at {where}")
             else:
-                self.people.see_selection(message, now)
+                # timed by when the pointing was made, not by the tick it arrives on
+                self.people.see_selection(message, message.timestamp or now)
 
     def _now(self) -> float:
         return self.context.clock.now()
@@ -89,15 +101,41 @@ class InteractionPlugin:
         end = utterance.end if utterance is not None and utterance.final and utterance.end else None
         return fusion.command_from(intent, end if end is not None else self._now())
 
-    def _from_session(self, message: Any) -> bool:
-        """Said (or pointed) by the signed-in person, or by someone unknown while only the
-        signed-in person is attentive."""
+    def _speaker(self, message: Any) -> int:
         who = getattr(message, "speaker", getattr(message, "body_id", -1))
-        session = self._session()
-        if who is None or who < 0:
+        return who if isinstance(who, int) else -1
+
+    def _from_session(self, message: Any) -> bool:
+        """Said (or pointed) by the signed-in person, or by someone untagged while only the
+        signed-in person is attentive."""
+        who, session = self._speaker(message), self._session()
+        if who < 0:
             others = [p for p in self.people.attentive_people(self._now()) if p != session]
             return session >= 0 and not others
         return who == session
+
+    def _unattributed(self, message: Any) -> bool:
+        """Untagged, and not the signed-in person's for sure: someone else is attentive too
+        (or they are not), so nobody can tell who said it."""
+        return self._speaker(message) < 0 and not self._from_session(message)
+
+    def _addressed(self, message: Any) -> bool:
+        """Said by the signed-in person, or untagged while they are attentive (or nobody else
+        is): for the states
+        in which the robot listens to them alone (after their wake word, while it asks them a
+        question), where an untagged answer is taken to be theirs."""
+        who, session = self._speaker(message), self._session()
+        if who < 0:
+            return self._from_session(message) or (
+                session >= 0 and self.people.attentive(session, self._now()))
+        return who == session
+
+    def _who_said(self, message: Any) -> str:
+        """Who a message is from, for the log: 'body 2', 'body 1 (the signed-in person)'."""
+        who = self._speaker(message)
+        if who < 0:
+            return "an untagged speaker"
+        return f"body {who}" + (" (the signed-in person)" if who == self._session() else "")
 
     @hookimpl
     def rosa_conditions(self) -> dict[str, Any]:
@@ -109,6 +147,9 @@ class InteractionPlugin:
             "selection_near": self._near,
             "selections_after": self._after,
             "from_session": self._from_session,
+            "unattributed": self._unattributed,
+            "addressed": self._addressed,
+            "who_said": self._who_said,
             "command_from": self._command,
             "is_cube_op": fusion.is_cube_op,
             "needs_spot": fusion.needs_spot,
