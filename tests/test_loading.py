@@ -52,10 +52,10 @@ def error_of(path):
 
 
 # -- each kind loads -----------------------------------------------------------------
+
 def test_shipped_ws1_loads_with_its_charts_and_trees():
-def test_shipped_ws1_loads_with_its_chart_and_trees():
     loaded = load_workstation(REPO / "workstations/ws1.yaml", SimClock())
-    assert [c.name for c in loaded.charts] == ["session"]
+    assert [c.name for c in loaded.charts] == ["session", "safety"]
     assert set(loaded.trees) == {"fusion", "presence"}
     assert "signed_in.active.listening" in loaded.charts[0].all_states
     assert loaded.rate == 30
