@@ -400,3 +400,16 @@ def test_a_word_without_a_pronunciation_is_named_and_leaves_no_files(tmp_path):
     with pytest.raises(SpeechError, match="no pronunciation for 'zorblax'"):
         build(load_domain(tmp_path / "tiny.yaml"), LETTERS, None, tmp_path / "cache")
     assert not list((tmp_path / "cache").rglob("tmp-*"))
+
+
+def test_stop_is_heard_from_anyone_without_the_wake_word(nlu):
+    got = run(nlu, np.concatenate([silence(0.3), speak("stop"), silence(0.6),
+                                   speak("give me the black C")]))
+    assert [(t, m.name) for t, m, _ in got if t == "intent"] == [("intent", "stop")]
+    assert "wake_word" not in [t for t, _, _ in got]        # it stays asleep for the rest
+
+
+def test_the_intents_heard_without_the_wake_word_are_the_workstations_choice(nlu):
+    assert run(nlu, np.concatenate([silence(0.3), speak("stop")]), wake={"without": []}) == []
+    with pytest.raises(SpeechError, match=r"config.wake.without\[0\]: unknown intent 'stopp'"):
+        run(nlu, silence(0.5), wake={"without": ["stopp"]})

@@ -13,7 +13,8 @@ from the endpointer's ``quick_silence`` to ``pause_max``), otherwise only after 
 once.  A whole command that only puts a cube into the gripper ("take my cube") may still go
 on with where the cube goes ("... and put it on the B"): it ends after a longer pause at the
 speaker's pace (``go_on``), so a slow speaker's pause before "and" does not cut it.  After a
-command that was not understood the microphone stays open.
+command that was not understood the microphone stays open.  The intents of
+``wake.without`` (a stop) are heard while asleep too, from anyone: safety beats the wake word.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from rosa.engine.messages import Intent, Utterance
 from .audio import FRAME, FRAME_S, Frame
 from .config import check
 from .denoise import Denoiser
+from .errors import SpeechError
 from .nlu.understand import UNKNOWN, Understanding, Understood
 from .stt import Recognizer, Transcript
 from .tts import MicGate
@@ -49,6 +51,7 @@ class PipelineConfig:
     go_on_max: float = 0.21         # ... or take that may go on ("and put it on the B")
     pause: float = 0.33             # ... that ends any other whole command
     pause_max: float = 0.12
+    without_wake: tuple[str, ...] = ()  # intents heard asleep too: anyone may say stop
 
 
 class SpeechPipeline:
@@ -331,6 +334,11 @@ class SpeechPipeline:
                 self.listen(t)
                 if rest:
                     command = self._final(rest, confidence, end)
+            elif rest and self.nlu(rest).name in self.c.without_wake:
+                # a stop needs no wake word: safety beats the wake word, and anyone may say it
+                self.publish("utterance", Utterance(text=rest, confidence=confidence, final=True,
+                                                    start=self.speech_start, end=end))
+                self.understood(rest, confidence, end)
         elif rest:
             command = self._final(rest, confidence, end)
         if command is not None and command.name != UNKNOWN and self.on_command is not None:
@@ -362,6 +370,11 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
 
     check(c)
     wake, vad, stt = c["wake"], c["vad"], c["stt"]
+    for i, name in enumerate(wake["without"]):
+        if name not in understand.domain.intents:
+            known = sorted(understand.domain.intents)
+            raise SpeechError(f"config.wake.without[{i}]: unknown intent '{name}'; the domain "
+                              f"'{understand.domain.name}' has: {', '.join(known)}")
     vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
@@ -372,7 +385,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
                               PipelineConfig(wake_required=wake["required"], listen=wake["listen"],
                                              partial_every=stt["partial_every"], go_on=vad["go_on"],
                                              go_on_max=vad["go_on_max"], pause=vad["pause"],
-                                             pause_max=vad["pause_max"]))
+                                             pause_max=vad["pause_max"],
+                                             without_wake=tuple(wake["without"])))
     pipeline.vocab = vocab
     if stt.get("denoise"):
         pipeline.denoise = Denoiser(float(stt["denoise"]))
