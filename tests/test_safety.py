@@ -127,7 +127,8 @@ def test_zero_robot_actions_from_anyone_but_the_signed_in_users_session(tmp_path
     body = (f"  - {{at: 3s, topic: wake_word, message: {{text: hey rosa, speaker: 2}}}}\n"
             f"  - {{at: 3.5s, topic: selection, message: {{cell: [30, 18], body_id: 2}}}}\n"
             f"  - {{at: 4s, topic: intent, message: {GIVE_T.format(who=2)}}}\n"
-            "  - {at: 4.5s, topic: cube_action, message: {source: {letter: R}, destination: {position: [20, 18, 0]}}}\n"
+            "  - {at: 4.5s, topic: cube_action, message: {source: {letter: R},\n"
+            "     destination: {position: [20, 18, 0]}}}\n"
             "  - {at: 4.6s, topic: robot_action, message: {mode: home}}\n"
             "  - {at: 6s, topic: wake_word, message: {text: hey rosa, speaker: 1}}\n"
             f"  - {{at: 6.5s, topic: intent, message: {GIVE_T.format(who=1)}}}\n"
@@ -166,10 +167,11 @@ def test_registration_is_refused_where_no_registration_flow_runs(tmp_path):
         duration: 8s
         steps:
           - {at: 0.5s, topic: registration, message: {name: Mallory, preferred_hand: left}}
-          - {at: 1s, every: 0.2s, until: 8s, topic: attention, message: {person_id: 2, score: 0.9, attentive: true}}
+          - {at: 1s, every: 0.2s, until: 8s, topic: attention,
+             message: {person_id: 2, score: 0.9, attentive: true}}
           - {at: 2s, every: 1s, until: 8s, topic: face, message:
-               {box: [310, 110, 390, 200], landmarks: [[330, 140], [370, 140], [350, 160], [335, 180], [365, 180]],
-                identity: 2, name: Mallory}}
+               {box: [310, 110, 390, 200], identity: 2, name: Mallory,
+                landmarks: [[330, 140], [370, 140], [350, 160], [335, 180], [365, 180]]}}
         expect:
           - {not_state: {session: signed_in}}
           - expr: "not user_known(2)"
