@@ -174,6 +174,11 @@ def check(argv: list[str], out: Console) -> int:
               f"{len(loaded.charts)} charts, {len(loaded.trees)} trees, "
               f"{len(loaded.registry.topics)} topics"
               + (f", {len(args.scenario)} scenarios" if args.scenario else ""), highlight=False)
+    grants = loaded.runtime.bus.grants.table()
+    if grants:
+        out.print("  actuator topics (anyone may send a stop): " + "; ".join(
+            f"{topic} from {', '.join(who) or 'nobody'}" for topic, who in grants.items()),
+            highlight=False)
     return 0
 
 

@@ -16,6 +16,7 @@ plugins:
 grants:
   cube_action: [behaviours]
   robot_action: [behaviours, cubes]
+  registration: []              # WS1 runs no registration flow: nobody registers users here
 blackboard:
   # the session
   user: null
