@@ -122,6 +122,20 @@ def rosa_cli_commands() -> dict[str, Any]:
     """
 
 
+# -- personal data --------------------------------------------------------------------
+
+@hookspec
+def rosa_user_files(user_id: int) -> list[Any]:
+    """Return the paths of the files this plugin keeps about the person with ``user_id``
+    outside the user store (the speech plugin: their voice adaptation).
+
+    Asked by ``rosa-engine users forget`` before a person is forgotten, of the installed
+    plugins and of those of each workstation it is given; the files named are removed with
+    the person, and a forget cut short is finished when the store is next opened.  A plugin
+    names only its own files, so that no plugin knows another's file names.
+    """
+
+
 # -- observation ----------------------------------------------------------------------
 
 @hookspec
