@@ -42,6 +42,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from rosa.engine.private import open_private, private_folder, write_private
 
 from .domain import LETTERS, Domain
 from .errors import SpeechError
@@ -80,7 +81,7 @@ class Voice:
         weights as its ``sendump`` (:func:`.voices.weights_file`, :func:`.voices.variances_file`);
         the path of the means."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
+        private_folder(path.parent)
         # the means last: a recogniser loads the files beside them once they are there
         if self.weights is None:
             weights_file(path).unlink(missing_ok=True)
@@ -99,7 +100,7 @@ class Voice:
                   "endhdr\n").encode("ascii")
         counts = struct.pack("<I3i3ii", _MAGIC, n_cb, STREAMS, n_den, DIM, DIM, DIM, body.size)
         tmp = path.with_name(path.name + ".tmp")
-        tmp.write_bytes(header + counts + body.tobytes())
+        write_private(tmp, header + counts + body.tobytes())
         tmp.replace(path)
         return path
 
@@ -205,7 +206,7 @@ def _write_sendump(path: Path, logw: np.ndarray) -> None:
     head = model[:_sendump_header(model)]
     q = np.clip(np.round(-logw / _LOG_STEP), 0, 255).astype(np.uint8)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(head + struct.pack("<2i", *logw.shape[1:]) + q.tobytes())
+    write_private(tmp, head + struct.pack("<2i", *logw.shape[1:]) + q.tobytes())
     tmp.replace(path)
 
 
@@ -411,18 +412,19 @@ class Enrolment:
         """The aligned sentences (features and word spans, no audio), so that another
         workstation can learn on from them."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
+        private_folder(path.parent)
         kept = list(self.sentences)
         spans = [(i, first, end, phones) for i, s in enumerate(kept) for phones, first, end in s.words]
         states = [(i, *st) for i, s in enumerate(kept) for st in s.states]
         tmp = path.with_name(path.name + ".tmp.npz")
-        np.savez_compressed(
-            tmp, feats=np.concatenate([s.feats for s in kept]).astype(np.float32) if kept else
-            np.zeros((0, STREAMS * DIM), np.float32),
-            lengths=np.array([len(s.feats) for s in kept], np.int32),
-            spans=np.array([(i, a, b, len(p)) for i, a, b, p in spans], np.int32).reshape(-1, 4),
-            phones=np.array([x for *_, p in spans for x in p], np.int32),
-            states=np.array(states, np.int32).reshape(-1, 5))
+        with open_private(tmp) as file:
+            np.savez_compressed(
+                file, feats=np.concatenate([s.feats for s in kept]).astype(np.float32) if kept else
+                np.zeros((0, STREAMS * DIM), np.float32),
+                lengths=np.array([len(s.feats) for s in kept], np.int32),
+                spans=np.array([(i, a, b, len(p)) for i, a, b, p in spans], np.int32).reshape(-1, 4),
+                phones=np.array([x for *_, p in spans for x in p], np.int32),
+                states=np.array(states, np.int32).reshape(-1, 5))
         tmp.replace(path)
         return path
 

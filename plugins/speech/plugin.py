@@ -36,6 +36,10 @@ while a person is signed in whose voice adaptation is in ``voices`` (``rosa-engi
 enrol``, WS2's registration, :mod:`.adapt`), their speech is recognised with it.  With
 ``adapt: {online: true}`` (the default) their voice is also learnt further from the commands
 understood with at least ``min_confidence``, anew every ``every`` commands, off the loop.
+
+Voices are personal data: ``voices`` and its files are owner-only (a folder found readable by
+others is tightened at start, and logged), and the plugin names a person's files through
+``rosa_user_files`` so that ``rosa-engine users forget`` removes them.
 """
 
 from __future__ import annotations
@@ -58,7 +62,7 @@ from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
 from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
-from .voices import default_folder, learn, learn_on, voice_file
+from .voices import default_folder, learn, learn_on, protect, user_files, voice_file
 
 
 class SpeechPlugin:
@@ -111,6 +115,10 @@ class SpeechPlugin:
         return {"speech": main}
 
     @hookimpl
+    def rosa_user_files(self, user_id: int) -> list[Path]:
+        return user_files(self.voices, user_id)
+
+    @hookimpl
     def rosa_topics(self) -> dict[str, type]:
         return {"audio_file": AudioFile, "speech_text": SpeechText, "voice_reading": VoiceReading,
                 "voice_adapted": VoiceAdapted}
@@ -153,6 +161,11 @@ class SpeechPlugin:
         self.context = context
         c = self.c
         sim = type(context.clock).__name__ == "SimClock"
+        try:
+            for loose in protect(self.voices):
+                context.log(f"speech: {loose} was readable by others; made it owner-only")
+        except OSError as exc:       # another account's folder: say so, hearing still works
+            context.log(f"speech: cannot make the voices in {self.voices} owner-only: {exc}")
         if c["tts"]["enabled"]:
             t = c["tts"]
             output = t["output"] if t["output"] in ("device", "none") else str(context.path(t["output"]))

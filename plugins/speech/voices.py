@@ -1,7 +1,11 @@
 """Where each person's voice adaptation (:mod:`.adapt`) is kept, beside the user store that
 WS1 and WS2 share: ``$XDG_DATA_HOME/rosa/voices`` (else ``~/.local/share/rosa/voices``)
 holds ``user-<id>.means``, ``.var`` and ``.sendump``, the adapted model, and
-``user-<id>.sentences.npz``, what it was learnt from."""
+``user-<id>.sentences.npz``, what it was learnt from.
+
+They are personal data: the folder is ``0o700`` and every file ``0o600``, whatever the umask
+(:mod:`rosa.engine.private`), and :func:`user_files` names a person's files for
+``rosa-engine users forget`` (the hook ``rosa_user_files``)."""
 
 from __future__ import annotations
 
@@ -9,10 +13,26 @@ from pathlib import Path
 from typing import Any
 
 from rosa.engine.paths import data_dir
+from rosa.engine.private import tighten
 
 
 def default_folder() -> Path:
     return data_dir() / "voices"
+
+
+def user_files(folder: Path, user_id: int) -> list[Path]:
+    """Every file kept about this user in ``folder``, a temporary one left by a write cut
+    short included."""
+    return sorted(p for p in Path(folder).glob(f"user-{int(user_id)}.*") if p.is_file())
+
+
+def protect(folder: Path) -> list[Path]:
+    """Tighten a voices folder and the files in it that others may read (an older RoSA made
+    them so); what was tightened."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        return []
+    return [p for p in (folder, *sorted(folder.iterdir())) if tighten(p)]
 
 
 def voice_file(folder: Path, user_id: int) -> Path:
