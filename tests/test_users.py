@@ -173,22 +173,29 @@ def test_cli_list_show_forget(store: UserStore, db: Path, capsys):
     assert err.startswith("error: ") and "without --yes" in err and err.count("\n") == 1
     assert users_command(["--db", str(db), "forget", "Alice", "--yes"]) == 0
     out = capsys.readouterr().out
-    assert "forgot Alice (id 1): user record, 3 face embeddings, 1 progress entries" in out
+    assert "forgot Alice (id 1): user record, 3 face embeddings, 1 progress entries, 0 other files" in out
     assert [u.name for u in store.list()] == ["Bob"]
 
     assert users_command(["--db", str(db), "show", "Alice"]) == 2
     assert f"error: {db}: there is no user named 'Alice'" in capsys.readouterr().err
 
 
-def test_forget_also_removes_the_voice_kept_beside_the_store(store: UserStore, db: Path, capsys):
+def test_forget_removes_the_voice_in_the_default_folder_wherever_the_store_is(
+        store: UserStore, db: Path, tmp_path: Path, monkeypatch, capsys):
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "xdg"))   # the voices' default home
+    voices = tmp_path / "xdg" / "rosa" / "voices"                  # not beside the database
+    voices.mkdir(parents=True)
     alice, bob = register(store, "Alice", "left", seed=1), store.add_user("Bob", "right", now=5.0).id
-    voices = db.parent / "voices"
-    voices.mkdir()
     for uid in (alice, bob):
-        (voices / f"user-{uid}.means").write_bytes(b"adapted means")
+        for suffix in (".means", ".var", ".sendump", ".sentences.npz", ".means.tmp"):
+            (voices / f"user-{uid}{suffix}").write_bytes(b"adapted voice")
+    (voices / f"user-{alice}0.means").write_bytes(b"user 10's voice")
     assert users_command(["--db", str(db), "forget", "Alice", "--yes"]) == 0
-    assert "progress entries, their voice adaptation" in capsys.readouterr().out
-    assert sorted(p.name for p in voices.iterdir()) == [f"user-{bob}.means"]
+    out = capsys.readouterr().out
+    assert "progress entries, 5 other files" in out and f"removed {voices / 'user-1.means'}" in out
+    assert sorted(p.name for p in voices.iterdir()) == sorted(
+        [f"user-{alice}0.means"] + [f"user-{bob}{s}" for s in (".means", ".var", ".sendump",
+                                                                ".sentences.npz", ".means.tmp")])
 
 
 class Terminal(io.StringIO):
@@ -246,9 +253,9 @@ def test_corrupt_or_foreign_files_get_a_clear_error(tmp_path: Path):
         UserStore(tmp_path)
 
 
-def test_fresh_database_is_version_1_and_a_newer_one_is_refused(db: Path):
+def test_fresh_database_is_version_2_and_a_newer_one_is_refused(db: Path):
     with UserStore(db) as s:
-        assert s.version() == migrations.LATEST == 1
+        assert s.version() == migrations.LATEST == 2
         s.add_user("Alice", "left", now=0)
     with sqlite3.connect(db) as raw:
         raw.execute("INSERT INTO schema_version VALUES (999)")
@@ -257,21 +264,22 @@ def test_fresh_database_is_version_1_and_a_newer_one_is_refused(db: Path):
     with pytest.raises(UserStoreError) as info:
         UserStore(db)
     assert str(info.value) == (f"{db}: the users database has schema version 999, but this RoSA "
-                               "engine knows versions up to 1; upgrade rosa-engine, or use another file")
+                               "engine knows versions up to 2; upgrade rosa-engine, or use another file")
     assert db.read_bytes() == before
 
 
 def test_migrations_run_in_order_on_an_old_database(db: Path, monkeypatch):
     with UserStore(db) as s:
         s.add_user("Alice", "left", now=0)
-    v2 = ("ALTER TABLE users ADD COLUMN language TEXT NOT NULL DEFAULT 'en'",)
-    monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, v2))
-    monkeypatch.setattr(migrations, "LATEST", 2)
+    v3 = ("ALTER TABLE users ADD COLUMN language TEXT NOT NULL DEFAULT 'en'",)
+    monkeypatch.setattr(migrations, "MIGRATIONS", (*migrations.MIGRATIONS, v3))
+    monkeypatch.setattr(migrations, "LATEST", 3)
     with UserStore(db) as s:
-        assert s.version() == 2 and s.by_name("Alice").preferred_hand == "left"
+        assert s.version() == 3 and s.by_name("Alice").preferred_hand == "left"
     with sqlite3.connect(db) as raw:
         assert raw.execute("SELECT language FROM users").fetchall() == [("en",)]
-        assert raw.execute("SELECT version FROM schema_version ORDER BY version").fetchall() == [(1,), (2,)]
+        versions = raw.execute("SELECT version FROM schema_version ORDER BY version").fetchall()
+        assert versions == [(1,), (2,), (3,)]
     raw.close()
 
 

@@ -9,6 +9,7 @@ survey.  The data lives in one SQLite file (:mod:`.store`) that WS1 and WS2 open
 """
 
 from .errors import UserStoreError
-from .store import Forgotten, Progress, User, UserStore
+from .records import Forgotten, Progress, User
+from .store import UserStore
 
 __all__ = ["Forgotten", "Progress", "User", "UserStore", "UserStoreError"]

@@ -4,26 +4,29 @@
 
     rosa-engine users [--db PATH] list            everyone, with status and progress
     rosa-engine users [--db PATH] show NAME       one person in full
-    rosa-engine users [--db PATH] forget NAME [--yes]
+    rosa-engine users [--db PATH] forget NAME [--yes] [--workstation FILE ...]
 
-``forget`` removes the person from the store and the voice adaptation kept beside it
-(``voices/user-<id>.*``, where the speech plugin keeps voices unless its ``voices:`` says
-otherwise).  It asks first; without a terminal to ask on (a script, a pipe)
-it needs ``--yes``.  A mistake prints one line ``error: ...`` and exits with 2.
+``forget`` removes the person from the store and every file another plugin keeps about them,
+as that plugin names it (:mod:`.kept`): the speech plugin's voice adaptation in its default
+folder, and in the ``voices:`` folder of each workstation given.  It asks first; without a
+terminal to ask on (a script, a pipe) it needs ``--yes``.  Every command first finishes a
+forget that was cut short (:mod:`.forgetting`) and makes a loose database owner-only, and
+says so.  A mistake prints one line ``error: ...`` and exits with 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import sys
 from datetime import datetime
-from pathlib import Path
 
 from rich import box
 from rich.console import Console
 from rich.table import Table
 from rich.text import Text
+from rosa.engine.errors import RosaError
 
 from .records import User
 from .store import UserStore, UserStoreError, default_path
@@ -39,6 +42,8 @@ def _parser() -> argparse.ArgumentParser:
     forget = sub.add_parser("forget", help="remove every trace of a user, biometric data included")
     forget.add_argument("name")
     forget.add_argument("--yes", action="store_true", help="do not ask for confirmation")
+    forget.add_argument("--workstation", metavar="FILE", action="append", default=[],
+                        help="also remove what this workstation's plugins keep, as configured there")
     return p
 
 
@@ -87,30 +92,33 @@ def _show(store: UserStore, user: User, out: Console) -> int:
     return 0
 
 
-def _forget(store: UserStore, name: str, yes: bool, out: Console) -> int:
+def _forget(store: UserStore, name: str, yes: bool, workstations: list[str], out: Console,
+            err: Console) -> int:
+    from .kept import kept_files  # loads the installed plugins: only when forgetting
     user = store.by_name(name)
+    files, warnings = kept_files(store.path, user.id, workstations)
     if not yes:
         if not sys.stdin.isatty():
             raise UserStoreError(store.path, f"not forgetting '{user.name}' without --yes, "
                                              "since there is no terminal to ask on")
         views = sum(store.embedding_views(user.id).values())
+        also = f", and {len(files)} files other plugins keep about them" if files else ""
         try:
             answer = input(f"Forget {user.name} (id {user.id}) with {views} face embeddings and "
-                           "their progress? This cannot be undone. [y/N] ")
+                           f"their progress{also}? This cannot be undone. [y/N] ")
         except (EOFError, KeyboardInterrupt):
             answer = ""
         if answer.strip().lower() not in ("y", "yes"):
             out.print("nothing removed")
             return 1
-    gone = store.forget(user.name)
-    # what other modules keep of this person beside the store, by user id (the speech
-    # plugin's adapted voice, voices/user-<id>.means)
-    kept = sorted((Path(store.path).parent / "voices").glob(f"user-{gone.user.id}.*"))
-    for path in kept:
-        path.unlink()
-    extra = ", their voice adaptation" if kept else ""
+    for warning in warnings:
+        err.print(f"warning: {warning}", highlight=False, markup=False)
+    gone = store.forget(user.name, files)
     out.print(f"forgot {gone.user.name} (id {gone.user.id}): user record, {gone.embeddings} face "
-              f"embeddings, {gone.progress} progress entries{extra}", highlight=False, markup=False)
+              f"embeddings, {gone.progress} progress entries, {len(gone.files)} other files",
+              highlight=False, markup=False)
+    for path in gone.files:
+        out.print(f"  removed {path}", highlight=False, markup=False)
     if not gone.wiped:
         out.print("warning: another process holds the database open; old copies of the pages "
                   "leave its write-ahead log at the next checkpoint", highlight=False)
@@ -124,12 +132,13 @@ def main(argv: list[str]) -> int:
         return int(exc.code or 0)
     out, err = Console(soft_wrap=True), Console(stderr=True, soft_wrap=True)
     try:
-        with UserStore(args.db, create=False) as store:
+        note = functools.partial(err.print, highlight=False, markup=False)
+        with UserStore(args.db, create=False, log=lambda text: note(f"note: {text}")) as store:
             if args.command == "list":
                 return _list(store, out)
             if args.command == "show":
                 return _show(store, store.by_name(args.name), out)
-            return _forget(store, args.name, args.yes, out)
-    except UserStoreError as exc:
+            return _forget(store, args.name, args.yes, args.workstation, out, err)
+    except RosaError as exc:   # the store's, or a workstation file's given to forget
         err.print(f"error: {exc}", highlight=False, markup=False)
         return 2

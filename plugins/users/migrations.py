@@ -45,7 +45,17 @@ V1 = (
     )""",
 )
 
-MIGRATIONS: tuple[tuple[str, ...], ...] = (V1,)
+# Version 2.  A forget records here, in the transaction that deletes the person, the files
+# other plugins keep about them; the row is deleted once the files are gone, so a forget cut
+# short in between is finished the next time the store is opened.  Only the id and paths.
+V2 = (
+    """CREATE TABLE forgetting (
+        user_id INTEGER PRIMARY KEY,
+        files TEXT NOT NULL
+    )""",
+)
+
+MIGRATIONS: tuple[tuple[str, ...], ...] = (V1, V2)
 LATEST = len(MIGRATIONS)
 
 _VERSION_TABLE = "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER PRIMARY KEY)"

@@ -163,7 +163,7 @@ class UsersPlugin:
         if self.private:
             self._tmp = tempfile.TemporaryDirectory(prefix="rosa-users-")
             self.path = Path(self._tmp.name) / "users.sqlite"
-        self.store = UserStore(self.path)
+        self.store = UserStore(self.path, log=context.log)
         now = context.clock.now()
         for person in self.seed:
             if self.store.find_name(person["name"]) is None:

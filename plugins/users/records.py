@@ -52,7 +52,8 @@ class Progress:
 
 @dataclass(frozen=True)
 class Forgotten:
-    """What :meth:`UserStore.forget` removed.  ``wiped`` is False when another process kept
+    """What :meth:`UserStore.forget` removed: the row, its embeddings and progress, and the
+    files other plugins kept about the person.  ``wiped`` is False when another process kept
     the write-ahead log busy, so old copies of the pages may remain in it until the next
     checkpoint."""
 
@@ -60,6 +61,7 @@ class Forgotten:
     embeddings: int
     progress: int
     wiped: bool
+    files: tuple[Path, ...] = ()
 
 
 def check_name(path: Path, name: Any) -> str:

@@ -19,6 +19,11 @@ WS1 and WS2 run as separate processes and open the same file at once, so:
 Times are passed in (the workstation's clock, or the wall clock of a registration tool) and
 stored as given, so a simulated run writes the same values every time.
 
+**Owner-only** (:mod:`.protection`): the file is made ``0o600`` in a ``0o700`` folder before
+SQLite opens it, whatever the umask, and a loose one found at start is tightened and logged.
+
+**Forgetting** a person is complete and crash-safe (:mod:`.forgetting`).
+
 Every problem a person can cause (an unknown or duplicate name, a bad hand, a file that is
 not a users database, one made by a newer RoSA) raises :class:`UserStoreError` with a sentence
 naming the file; SQLite's own exceptions never escape.
@@ -26,10 +31,11 @@ naming the file; SQLite's own exceptions never escape.
 
 from __future__ import annotations
 
+import logging
 import sqlite3
 import threading
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -38,8 +44,9 @@ import numpy as np
 from rosa.engine.paths import data_dir
 from rosa.engine.schema import suggest
 
-from . import migrations
+from . import migrations, protection
 from .errors import UserStoreError, explain
+from .forgetting import Forgetting
 from .records import (
     HANDS,
     KINDS,
@@ -47,7 +54,6 @@ from .records import (
     SIGNED_OUT,
     VECTOR_DTYPE,
     VIEWS,
-    Forgotten,
     Progress,
     User,
     as_vector,
@@ -62,6 +68,7 @@ from .records import (
 )
 
 BUSY_TIMEOUT = 10.0
+_LOG = logging.getLogger("rosa.users")
 
 
 def default_path() -> Path:
@@ -73,19 +80,24 @@ def default_path() -> Path:
 _USER = "SELECT id, name, preferred_hand, created, last_seen, session_status FROM users"
 
 
-class UserStore:
+class UserStore(Forgetting):
     """The users database at ``path`` (``~`` expanded, a relative path taken from the current
     directory).  ``create=False`` refuses a file that does not exist yet instead of making an
-    empty one.  Safe to use from several threads; one instance per process is enough."""
+    empty one.  Safe to use from several threads; one instance per process is enough.
+    ``log`` receives what the store did on its own (tightened a file, finished a forget);
+    by default the ``rosa.users`` logger."""
 
-    def __init__(self, path: str | Path, *, create: bool = True, timeout: float = BUSY_TIMEOUT) -> None:
+    def __init__(self, path: str | Path, *, create: bool = True, timeout: float = BUSY_TIMEOUT,
+                 log: Callable[[str], None] | None = None) -> None:
         self.path = Path(path).expanduser().absolute()
         self.timeout = timeout
+        self.log = log or _LOG.warning
         self._lock = threading.RLock()
         self._depth = 0            # nesting of transaction()
         self._writes = 0           # own commits, for the embedding cache
         self._cache: tuple[tuple[int, int], np.ndarray, np.ndarray, np.ndarray] | None = None
         self._conn: sqlite3.Connection | None = self._open(create)
+        self.finish_forgetting()
 
     # -- opening and closing -------------------------------------------------------------
     def _open(self, create: bool) -> sqlite3.Connection:
@@ -96,9 +108,10 @@ class UserStore:
                 raise UserStoreError(self.path, "there is no users database here; give the right "
                                                 "path, or start a workstation with the users plugin")
             try:
-                self.path.parent.mkdir(parents=True, exist_ok=True)
+                protection.create(self.path)
             except OSError as exc:
-                raise UserStoreError(self.path, f"cannot make its folder: {exc.strerror}") from None
+                raise UserStoreError(self.path, f"cannot make the file or its folder: "
+                                                f"{exc.strerror}") from None
         try:
             conn = sqlite3.connect(self.path, timeout=self.timeout, isolation_level=None,
                                    check_same_thread=False)
@@ -106,6 +119,7 @@ class UserStore:
             raise explain(self.path, "open the users database", exc, self.timeout) from None
         try:
             migrations.check(conn, self.path)      # before anything is written to the file
+            self._tighten()                        # before SQLite makes its log beside it
             mode = self._journal_mode_wal(conn)
             if mode != "wal":
                 raise UserStoreError(self.path, f"cannot use a write-ahead log (journal mode stays "
@@ -124,6 +138,16 @@ class UserStore:
             conn.close()
             raise
         return conn
+
+    def _tighten(self) -> None:
+        try:
+            tightened, failed = protection.tighten_all(self.path)
+        except OSError as exc:
+            raise UserStoreError(self.path, f"cannot read its permissions: {exc.strerror}") from None
+        for loose in tightened:
+            self.log(f"{loose} was readable by others; made it owner-only")
+        for problem in failed:
+            self.log(problem)
 
     def _journal_mode_wal(self, conn: sqlite3.Connection) -> str:
         """Switch to WAL, retrying: the switch needs the file to itself for a moment, and
@@ -370,29 +394,3 @@ class UserStore:
         best = int(np.argmax(similarity))
         score = float(similarity[best])
         return (int(ids[best]), score) if score >= threshold else None
-
-    # -- forgetting a person -----------------------------------------------------------
-    def forget(self, name: str) -> Forgotten:
-        """Remove every trace of a person: their row, face embeddings and progress.
-
-        Deleting a row only marks its space free; the bytes (the name, the biometric
-        vectors) would stay in the file, and in WAL mode older copies of the pages also stay
-        in the ``-wal`` file.  So: every connection of the store runs with
-        ``PRAGMA secure_delete=ON`` (freed space, including the space an update leaves
-        behind, is overwritten with zeros); after the delete a ``VACUUM`` rebuilds the
-        database from the live rows only (in case a tool without secure_delete once wrote
-        the file), and ``wal_checkpoint(TRUNCATE)`` copies the clean pages into the main
-        file and empties the log.  If another process keeps the log busy past the timeout,
-        the result says ``wiped=False``: the old pages then leave the log at its next
-        checkpoint.  Copies outside this file (backups) are not reached.
-        """
-        if self._depth:
-            raise UserStoreError(self.path, "forget cannot run inside a transaction")
-        with self.transaction():
-            user = self.by_name(name)
-            counts = [self._rows("forget a user", f"SELECT count(*) FROM {table} WHERE user_id = ?",
-                                 (user.id,))[0][0] for table in ("embeddings", "progress")]
-            self._sql("forget a user", "DELETE FROM users WHERE id = ?", (user.id,))  # cascades
-        self._sql("wipe the forgotten data from the file", "VACUUM")
-        busy = self._rows("wipe the forgotten data from the file", "PRAGMA wal_checkpoint(TRUNCATE)")[0][0]
-        return Forgotten(user, counts[0], counts[1], wiped=busy == 0)
