@@ -82,7 +82,7 @@ class Station:
         from rosa.plugins.robot.mujoco._mj import mujoco
         sim = self.backend.sim
         for key in sim.cube_bodies:
-            adr = sim.model.joint(f"cube_{key[1]}_{key[0]}").qposadr[0]
+            adr = sim.model.joint(sim.built.cubes[key]).qposadr[0]
             yaw = np.radians(rng.uniform(-4.0, 4.0))
             sim.data.qpos[adr + 3:adr + 7] = [np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)]
         mujoco.mj_forward(sim.model, sim.data)
@@ -135,7 +135,7 @@ def bench_pyramid(runs: int, pictures: bool) -> dict:
         s.wait(2.0)
         g = s.backend.scene.grid
         cubes = s.backend.measured_cubes()
-        off = max(float(np.linalg.norm(np.subtract(cubes[key], g.to_table(*dst))))
+        off = max(float(np.linalg.norm(np.subtract(cubes[s.backend.scene.find(*key)], g.to_table(*dst))))
                   for _, dst, key in PYRAMID)
         walls.append(time.perf_counter() - wall)
         worst.append(off)

@@ -19,6 +19,11 @@ def cube(letter=None, color=None, position=None):
     return CubeMessage(letter=letter, color=color, position=position)
 
 
+def key(s, letter, color):
+    """The id of the one cube with ``letter`` and ``color`` in scene ``s``."""
+    return s.find(CubeMessage(letter=letter, color=color))
+
+
 def act(src, dst):
     return CubeAction(source=src, destination=dst)
 
@@ -38,14 +43,14 @@ def test_letter_and_colour_pick_the_one_cube():
     p = plan(scene(*TWO_AS), act(cube("A", "white"), cube(position=(20, 10, 1))))
     assert [a.mode for a in p.actions] == ["pick", "place"]
     assert p.actions[0].position == (6, 2, 1)
-    assert p.actions[1].cube == CubeMessage(letter="A", color="white", position=(20, 10, 1))
+    assert p.actions[1].cube == CubeMessage(letter="A", color="white", position=(20, 10, 1), id=2)
 
 
 def test_ambiguous_source_names_the_candidates():
     r = refusal(scene(*TWO_AS), act(cube("A"), cube(position=(20, 10, 1))))
     assert r.kind == "ambiguous"
     assert r.reason == "There are 2 cubes A: black at (4, 8) and white at (6, 2)."
-    assert r.candidates == (("A", "black"), ("A", "white"))
+    assert r.candidates == (1, 2)                       # the cubes' ids, from the scene's order
 
 
 def test_no_such_cube():
@@ -55,7 +60,7 @@ def test_no_such_cube():
 
 def test_position_alone_picks_the_cube_there_even_pointing_at_its_edge():
     p = plan(scene(*TWO_AS), act(cube(position=(11, 9, 0)), cube(position=(20, 10, 1))))
-    assert p.moves[0][0] == ("B", "black")
+    assert p.moves[0][0] == 3
 
 
 def test_contradictory_position_and_letter():
@@ -85,18 +90,18 @@ def test_simple_actions_pick_place_give_take():
     p = plan(s, act(cube("A"), cube(position=IN_GRIPPER)))
     assert [a.mode for a in p.actions] == ["pick"]
     apply_plan(s, p)
-    assert s.in_gripper() == ("A", "black")
+    assert s.in_gripper() == key(s, "A", "black")
     p = plan(s, act(cube(position=IN_GRIPPER), cube(position=(12, 12, 1))))
     assert [(a.mode, a.position) for a in p.actions] == [("place", (12, 12, 1))]
     apply_plan(s, p)
     p = plan(s, act(cube("A"), cube(position=WITH_USER)))
     assert [a.mode for a in p.actions] == ["pick", "give"]           # pick-give
     apply_plan(s, p)
-    assert s.with_user() == [("A", "black")]
+    assert s.with_user() == [key(s, "A", "black")]
     p = plan(s, act(cube(position=WITH_USER), cube(position=(20, 10, 0))))
     assert [a.mode for a in p.actions] == ["take", "place"]          # take-place
     assert p.actions[1].position == (20, 10, 1)                      # level 0 -> resting level
-    s.move(("A", "black"), WITH_USER)
+    s.move(key(s, "A", "black"), WITH_USER)
     p = plan(s, act(cube(position=WITH_USER), cube(position=IN_GRIPPER)))
     assert [a.mode for a in p.actions] == ["take"]
 
@@ -179,21 +184,66 @@ def test_every_refusal_has_a_kind_and_a_sentence():
 def test_put_everything_back_unstacks_top_first_and_restores_every_cube():
     s = scene(("A", "black", (10, 8, 1)), ("B", "black", (14, 8, 1)), ("C", "white", (18, 8, 1)))
     moves = [(("A", "black"), (20, 16, 1)), (("B", "black"), (22, 16, 1)), (("C", "white"), (21, 16, 2))]
-    for key, pos in moves:                          # build a little pyramid away from home
-        apply_plan(s, plan(s, act(cube(*key), cube(position=pos))))
+    for kind, pos in moves:                         # build a little pyramid away from home
+        apply_plan(s, plan(s, act(cube(*kind), cube(position=pos))))
     p = put_everything_back(s)
     order = [m[0] for m in p.moves]
-    assert order[0] == ("C", "white")               # the top cube comes down first
+    assert order[0] == key(s, "C", "white")         # the top cube comes down first
     apply_plan(s, p)
     assert s.cubes == s.initial
 
 
 def test_put_everything_back_swaps_through_a_free_place_and_empties_the_gripper():
     s = scene(("A", "black", (10, 8, 1)), ("B", "black", (14, 8, 1)), ("C", "white", (30, 8, 1)))
-    s.move(("A", "black"), (14, 8, 1))
-    s.move(("B", "black"), (10, 8, 1))               # A and B swapped
-    s.move(("C", "white"), IN_GRIPPER)
+    s.move(key(s, "A", "black"), (14, 8, 1))
+    s.move(key(s, "B", "black"), (10, 8, 1))         # A and B swapped
+    s.move(key(s, "C", "white"), IN_GRIPPER)
     p = put_everything_back(s)
     assert p.actions[0].mode == "place"               # the held cube goes home first
     apply_plan(s, p)
     assert s.cubes == s.initial
+
+
+# -- two cubes of the same letter and colour (two black O, to spell ROBOT) -------------------
+
+TWO_OS = (("O", "black", (4, 6, 1)), ("O", "black", (12, 6, 1)), ("O", "white", (22, 14, 1)))
+
+
+def test_the_black_o_of_two_is_ambiguous_and_the_refusal_names_both_places():
+    r = refusal(scene(*TWO_OS), act(cube("O", "black"), cube(position=WITH_USER)))
+    assert r.kind == "ambiguous"
+    assert r.reason == "There are 2 black cubes O: at (4, 6) and at (12, 6)."
+    assert r.candidates == (1, 2)
+    r = refusal(scene(*TWO_OS), act(cube("O"), cube(position=WITH_USER)))
+    assert r.reason == "There are 3 cubes O: black at (4, 6), black at (12, 6) and white at (22, 14)."
+
+
+def test_pointing_at_one_of_two_identical_cubes_moves_that_one():
+    s = scene(*TWO_OS)
+    p = plan(s, act(cube("O", "black", (12, 6, 0)), cube(position=WITH_USER)))
+    assert [(a.mode, a.position, a.cube.id) for a in p.actions] == [("pick", (12, 6, 1), 2),
+                                                                     ("give", None, 2)]
+    apply_plan(s, p)
+    assert s.cubes[1] == (4, 6, 1) and s.cubes[2] == WITH_USER
+    assert [(m.id, m.position) for m in s.messages()][:2] == [(1, (4, 6, 1)), (2, WITH_USER)]
+    # the other one is now the only black O on the table; the one in hand is said by where it is
+    r = refusal(s, act(cube("O", "black"), cube(position=(20, 18, 1))))
+    assert r.reason == "There are 2 black cubes O: at (4, 6) and with you."
+
+
+def test_identical_cubes_both_with_the_user_are_interchangeable():
+    s = scene(*TWO_OS)
+    s.move(1, WITH_USER)
+    s.move(2, WITH_USER)
+    p = plan(s, act(cube("O", "black", WITH_USER), cube(position=(20, 18, 1))))
+    assert [a.mode for a in p.actions] == ["take", "place"]
+
+
+def test_put_everything_back_leaves_swapped_twins_where_they_are():
+    s = scene(*TWO_OS)
+    s.move(1, (12, 6, 1))
+    s.move(2, (20, 18, 1))                    # the second stands elsewhere, the first on its home
+    p = put_everything_back(s)
+    assert [(a.mode, a.position) for a in p.actions] == [("pick", (20, 18, 1)), ("place", (4, 6, 1))]
+    apply_plan(s, p)
+    assert sorted(s.cubes.values()) == sorted(s.initial.values())

@@ -63,7 +63,7 @@ class Driver:
         return out
 
     def cube(self, letter: str, color: str) -> np.ndarray:
-        return np.array(self.backend.measured_cubes()[(letter, color)])
+        return np.array(self.backend.measured_cubes()[self.backend.scene.find(letter, color)])
 
     def off(self, letter: str, color: str, position: tuple[float, float, float]) -> float:
         """How far the cube's centre is from grid position ``position`` (metres)."""
@@ -85,7 +85,7 @@ def test_pick_place_moves_the_cube_and_leaves_the_others(sim):
     assert sim.gripper_empty()
     after = sim.backend.measured_cubes()
     for key, centre in before.items():
-        if key != ("A", "black"):
+        if key != sim.backend.scene.find("A", "black"):
             assert np.linalg.norm(np.subtract(after[key], centre)) < 5 * MM, key
 
 
@@ -112,7 +112,7 @@ def test_give_puts_the_cube_in_the_tray_and_take_brings_it_back(sim):
     assert np.linalg.norm(sim.cube("T", "black") - tray) < 5 * MM
     assert sim.gripper_empty()
     assert sim.run("take").done
-    assert sim.backend.held == ("T", "black")
+    assert sim.backend.held == sim.backend.scene.find("T", "black")
     placed = sim.run("place", (30, 8, 1))
     assert placed.done and placed.mismatch == []
     assert sim.off("T", "black", (30, 8, 1)) < 5 * MM

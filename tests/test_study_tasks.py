@@ -38,9 +38,9 @@ def test_pyramid_stands_and_every_cube_is_within_5_mm():
     outcomes = run_scenario(engine, scenario)
     assert all(o.ok for o in outcomes), [o.message for o in outcomes]
     robot = loaded.host.plugins["robot"]
-    top = robot.backend.measured_cubes()[("T", "black")]
+    top = robot.backend.measured_cubes()[robot.scene.find("T", "black")]
     assert top[2] > 0.11                      # level 3: its centre is 12.5 cm up, still there
-    errors = {k: robot.cube_error_mm(*k) for k in robot.expected}
+    errors = {k: robot.error_mm(k) for k in robot.expected}
     assert max(e for e in errors.values() if e is not None) < 5
 
 

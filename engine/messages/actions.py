@@ -44,17 +44,20 @@ class CubeMessage(Message):
     """The paper's *CubeMessage* ``{letter [A-Z], color [black/white], position [x, y, z]}``:
     a cube described by any of its attributes, None meaning "unspecified".  ``position`` is a
     grid cell with the stack level from 1, :data:`IN_GRIPPER`, :data:`WITH_USER`, or
-    :data:`SPOT` (the paper writes the last one into ``letter``; here it is a position)."""
+    :data:`SPOT` (the paper writes the last one into ``letter``; here it is a position).
+    ``id`` tells two cubes of the same letter and colour apart: the cube's number in the scene
+    file, counting from 1 (not in the paper, whose cubes are all different)."""
 
     letter: str | None = field(default=None,
                                   metadata={"valid": (_is_letter, "an uppercase letter A-Z")})
     color: Literal["black", "white"] | None = None
     position: Vec3 | Literal["spot"] | None = None
+    id: int | None = field(default=None, metadata={"range": (1, None)})
 
     @property
     def is_empty(self) -> bool:
         """Nothing is specified: any cube, anywhere."""
-        return self.letter is None and self.color is None and self.position is None
+        return self.letter is None and self.color is None and self.position is None and self.id is None
 
     @property
     def in_gripper(self) -> bool:

@@ -1,6 +1,6 @@
 """Cube logic (paper 5.3.3): from a CubeAction to RobotActions, or a refusal with a reason.
 
-A ``CubeMessage`` may give any combination of letter, colour and position.  The source is
+A ``CubeMessage`` may give any combination of letter, colour, position and id.  The source is
 matched against the scene; the destination is the gripper (pick, take), the user (give),
 a grid position (place), or a cube to stand on ("on top of the B").  Simple actions use the
 gripper as source or destination; complex ones chain two through it: pick-place,
@@ -8,7 +8,9 @@ take-place and pick-give (take-give changes nothing and is refused as such).
 
 Level 0 in a position means "whatever level is right there": the top cube for a source,
 the resting level for a destination.  Every refusal is a :class:`Refusal` with a
-machine-readable ``kind`` and a sentence the dialogue can say.
+machine-readable ``kind`` and a sentence the dialogue can say.  Two cubes of the same letter
+and colour (two black O) are told apart by where they are: "the black O" is then ambiguous,
+and the refusal names both places.
 """
 
 from __future__ import annotations
@@ -17,9 +19,8 @@ from dataclasses import dataclass, field
 
 from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER, CubeAction, CubeMessage, RobotAction
 
-from .scene import CubeScene, Key, Pos, name, on_table, where
-
-MAX_LEVEL = 5
+from ..scene.layout import MAX_LEVEL
+from .scene import CubeScene, Key, Pos, on_table, where
 
 
 @dataclass(frozen=True)
@@ -46,8 +47,15 @@ def _refuse(kind: str, reason: str, candidates: tuple[Key, ...] = ()) -> None:
     raise Refused(Refusal(kind, reason, candidates))
 
 
-def _describe(scene: CubeScene, keys: list[Key], letters: bool = True) -> str:
-    parts = [f"{name(k) if letters else k[1]} {where(scene.cubes[k])}" for k in keys]
+def _describe(scene: CubeScene, keys: list[Key], said: CubeMessage | None = None) -> str:
+    """'black A at (4, 8) and white A at (6, 2)', leaving out what ``said`` already names:
+    the letter and colour when it names both (two black O: 'at (4, 6) and at (12, 6)')."""
+    def part(k: Key) -> str:
+        letter, color = scene.kinds[k]
+        if said is None or said.letter is None:
+            return f"{scene.name(k)} {where(scene.cubes[k])}"
+        return f"{color} {where(scene.cubes[k])}" if said.color is None else where(scene.cubes[k])
+    parts = [part(k) for k in keys]
     return ", ".join(parts[:-1]) + " and " + parts[-1] if len(parts) > 1 else parts[0]
 
 
@@ -57,8 +65,15 @@ def _what(msg: CubeMessage) -> str:
 
 
 def _filter(scene: CubeScene, msg: CubeMessage, keys: list[Key]) -> list[Key]:
-    return [k for k in keys if (msg.letter is None or k[0] == msg.letter)
-            and (msg.color is None or k[1] == msg.color)]
+    return [k for k in keys if (msg.letter is None or scene.kinds[k][0] == msg.letter)
+            and (msg.color is None or scene.kinds[k][1] == msg.color)
+            and (msg.id is None or k == msg.id)]
+
+
+def _interchangeable(scene: CubeScene, keys: list[Key]) -> bool:
+    """Cubes no one could tell apart: the same letter and colour in the same place (two black
+    O both with the user): any of them will do."""
+    return len({(scene.kinds[k], scene.cubes[k]) for k in keys}) == 1
 
 
 def resolve_source(scene: CubeScene, msg: CubeMessage) -> Key:
@@ -69,13 +84,13 @@ def resolve_source(scene: CubeScene, msg: CubeMessage) -> Key:
     if msg.is_empty:
         _refuse("missing_source", "Which cube do you mean?")
     if pos is None:
-        keys = _filter(scene, msg, sorted(scene.cubes))
+        keys = _filter(scene, msg, scene.sorted(scene.cubes))
         if not keys:
             _refuse("no_match", f"There is no {_what(msg)}.")
-        if len(keys) > 1:
-            label = f"cubes {msg.letter}" if msg.letter else f"{msg.color or ''} cubes".strip()
-            _refuse("ambiguous", f"There are {len(keys)} {label}: "
-                                 f"{_describe(scene, keys, letters=msg.letter is None)}.",
+        if len(keys) > 1 and not _interchangeable(scene, keys):
+            label = f"cubes {msg.letter}" if msg.letter else "cubes"
+            label = f"{msg.color} {label}" if msg.color else label
+            _refuse("ambiguous", f"There are {len(keys)} {label}: {_describe(scene, keys, msg)}.",
                     tuple(keys))
         return keys[0]
     if pos == IN_GRIPPER:
@@ -88,7 +103,7 @@ def resolve_source(scene: CubeScene, msg: CubeMessage) -> Key:
         if not keys:
             _refuse("no_match", f"You have no {_what(msg)}." if scene.with_user()
                     else "You have no cube.")
-        if len(keys) > 1:
+        if len(keys) > 1 and not _interchangeable(scene, keys):
             _refuse("ambiguous", f"You have {len(keys)} cubes: {_describe(scene, keys)}. Which one?",
                     tuple(keys))
         return keys[0]
@@ -112,7 +127,7 @@ def _check_contradiction(scene: CubeScene, msg: CubeMessage, keys: list[Key], pl
     key = keys[0]
     if _filter(scene, msg, [key]):
         return key
-    _refuse("contradictory", f"The cube {place} is the {name(key)}, not {_article(msg)}.",
+    _refuse("contradictory", f"The cube {place} is the {scene.name(key)}, not {_article(msg)}.",
             (key,))
     return key
 
@@ -136,11 +151,12 @@ def resolve_destination(scene: CubeScene, msg: CubeMessage, moving: Key) -> Pos:
         if base == moving:
             _refuse("self", "A cube cannot go on top of itself.")
         if not on_table(scene.cubes[base]):
-            _refuse("not_on_table", f"The {name(base)} is {where(scene.cubes[base])}, not on the table.")
+            _refuse("not_on_table", f"The {scene.name(base)} is {where(scene.cubes[base])}, "
+                                    "not on the table.")
         bx, by, bz = scene.cubes[base]
         pos = (bx, by, bz + 1)
         if scene.on_top_of(base):
-            _refuse("occupied", f"Something already lies on the {name(base)}: "
+            _refuse("occupied", f"Something already lies on the {scene.name(base)}: "
                                 f"the {_describe(scene, scene.on_top_of(base))}.")
     x, y, z = pos
     return check_target(scene, (x, y, z), moving)
@@ -161,14 +177,14 @@ def check_target(scene: CubeScene, pos: Pos, moving: Key) -> Pos:
         _refuse("too_high", f"That would be level {z:g}; I stack at most {MAX_LEVEL} high.")
     blocking = scene.overlaps(x, y, z, exclude=moving)
     if blocking:
-        _refuse("occupied", f"The place at ({x:g}, {y:g}) is taken by the {name(blocking[0])}.",
+        _refuse("occupied", f"The place at ({x:g}, {y:g}) is taken by the {scene.name(blocking[0])}.",
                 tuple(blocking))
     if z > rest:
         _refuse("floating", f"Level {z:g} at ({x:g}, {y:g}) would float: nothing holds it up there.")
     if z < rest:
         above = [k for k in scene.covering(x, y, exclude=moving) if scene.cubes[k][2] >= z]
         _refuse("occupied", f"The place at ({x:g}, {y:g}) is covered by the "
-                            f"{name(above[0]) if above else 'cubes there'}.", tuple(above))
+                            f"{scene.name(above[0]) if above else 'cubes there'}.", tuple(above))
     if not scene.supports(x, y, z, exclude=moving):
         _refuse("unsupported", f"A cube at ({x:g}, {y:g}) on level {z:g} would overhang: it can go "
                                "directly on one cube or across two neighbours.")
@@ -179,7 +195,7 @@ def _free_to_lift(scene: CubeScene, key: Key) -> None:
     if on_table(scene.cubes[key]):
         above = scene.on_top_of(key)
         if above:
-            _refuse("covered", f"The {_describe(scene, above)} lies on the {name(key)}; "
+            _refuse("covered", f"The {_describe(scene, above)} lies on the {scene.name(key)}; "
                                "I have to move it first.", tuple(above))
 
 
@@ -189,14 +205,15 @@ def plan(scene: CubeScene, action: CubeAction) -> Plan:
     start = scene.cubes[key]
     held = scene.in_gripper()
     if held is not None and held != key:
-        _refuse("gripper_full", f"I am holding the {name(held)}; tell me where to put it first.",
+        _refuse("gripper_full", f"I am holding the {scene.name(held)}; tell me where to put it first.",
                 (held,))
     _free_to_lift(scene, key)
     dest = resolve_destination(scene, action.destination, key)
-    cube = lambda pos: CubeMessage(letter=key[0], color=key[1], position=pos)  # noqa: E731
+    letter, color = scene.kinds[key]
+    cube = lambda pos: CubeMessage(letter=letter, color=color, position=pos, id=key)  # noqa: E731
     steps: list[RobotAction] = []
     if start == dest:
-        _refuse("no_op", f"The {name(key)} is already {where(dest)}.")
+        _refuse("no_op", f"The {scene.name(key)} is already {where(dest)}.")
     if start == WITH_USER and dest == WITH_USER:
         _refuse("no_op", "Take and give: the cube stays with you.")
     if start == WITH_USER:
@@ -208,7 +225,7 @@ def plan(scene: CubeScene, action: CubeAction) -> Plan:
     elif dest != IN_GRIPPER:
         steps.append(RobotAction(mode="place", position=dest, cube=cube(dest)))
     kinds = "-".join(s.mode for s in steps)
-    return Plan(steps, f"{kinds} the {name(key)} {where(dest)}", [(key, start, dest)])
+    return Plan(steps, f"{kinds} the {scene.name(key)} {where(dest)}", [(key, start, dest)])
 
 
 def apply_plan(scene: CubeScene, p: Plan) -> None:
@@ -216,27 +233,49 @@ def apply_plan(scene: CubeScene, p: Plan) -> None:
         scene.apply(step)
 
 
+def homes(scene: CubeScene) -> dict[Key, Pos]:
+    """Where "put everything back" takes each cube: where it began, except that cubes of the
+    same letter and colour share their homes (no one can tell them apart), so a cube already
+    on a twin's home stays there and the twin takes the home left free."""
+    out = dict(scene.initial)
+    groups: dict[tuple[str, str], list[Key]] = {}
+    for k in scene.sorted(scene.initial):
+        groups.setdefault(scene.kinds[k], []).append(k)
+    for keys in (g for g in groups.values() if len(g) > 1):
+        free = [scene.initial[k] for k in keys]
+        settled = {k: scene.cubes[k] for k in keys if scene.cubes[k] in free}
+        free = [p for p in free if p not in settled.values()]
+        for k in (k for k in keys if k not in settled):
+            settled[k] = scene.initial[k] if scene.initial[k] in free else free[0]
+            free.remove(settled[k])
+        out.update(settled)
+    return out
+
+
 def put_everything_back(scene: CubeScene) -> Plan:
-    """Move every cube to its initial position in an order that keeps stacks standing."""
+    """Move every cube to its initial position (:func:`homes`) in an order that keeps stacks
+    standing."""
     work = scene.copy()
+    home = homes(scene)
     actions: list[RobotAction] = []
     moves: list[tuple[Key, Pos, Pos]] = []
 
     def do(key: Key, target: Pos) -> None:
-        p = plan(work, CubeAction(source=CubeMessage(letter=key[0], color=key[1]),
+        letter, color = work.kinds[key]
+        p = plan(work, CubeAction(source=CubeMessage(letter=letter, color=color, id=key),
                                   destination=CubeMessage(position=target)))
         apply_plan(work, p)
         actions.extend(p.actions)
         moves.extend(p.moves)
 
     for _ in range(4 * len(work.cubes) + 4):
-        todo = sorted((k for k, p in work.cubes.items() if p != work.initial.get(k, p)),
-                      key=lambda k: (work.in_gripper() != k, work.initial[k][2], k))
+        todo = sorted((k for k, p in work.cubes.items() if p != home.get(k, p)),
+                      key=lambda k: (work.in_gripper() != k, home[k][2], work.order(k)))
         if not todo:
             break
         for key in todo:
             try:
-                do(key, work.initial[key])
+                do(key, home[key])
                 break
             except Refused:
                 continue

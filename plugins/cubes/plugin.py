@@ -5,7 +5,8 @@ scene after every robot action already queued) and becomes ``robot_action`` mess
 ``cube_plan``, or a ``cube_refused`` with the reason.  The robot reports each finished
 action's cube on ``cube`` (paper 5.3.3: "the Robot Module would report the new position"),
 which updates the scene itself; the blackboard key ``scene`` always holds the cubes as
-``CubeMessage``s for behaviours and the view.
+``CubeMessage``s for behaviours and the view.  A cube is known by its id (its number in the
+scene file); a report without one names its cube by letter and colour, if only one has them.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from rosa.engine.messages import CubeAction, CubeMessage, RobotAction, RobotStat
 from ..scene.scenefile import load_scene_file
 from .logic import Refused, apply_plan, plan, put_everything_back
 from .messages import CubePlan, CubeRefusal
-from .scene import CubeScene, key_of
+from .scene import CubeScene
 
 
 class CubesPlugin:
@@ -40,6 +41,7 @@ class CubesPlugin:
     def rosa_configure(self, config: dict, context: Any) -> None:
         scene_file = load_scene_file(context.path(config["scene"]))
         self.context = context
+        self.scene_file = scene_file
         self.scene = CubeScene.from_cubes(scene_file.grid, scene_file.cubes)
         self.planned = self.scene.copy()
         self._publish_scene()
@@ -61,10 +63,12 @@ class CubesPlugin:
         if topic == "cube_action":
             self.submit(message)
         elif topic == "cube":
-            if not (message.letter and message.color and isinstance(message.position, tuple)):
-                self.context.log(f"cube update ignored: it needs letter, colour and position, got {message}")
+            key = self.scene.find(message) if isinstance(message.position, tuple) else None
+            if key is None:
+                self.context.log(f"cube update ignored: it needs a position and the cube's id, or a "
+                                 f"letter and colour only one cube has, got {message}")
                 return
-            self.scene.move(key_of(message), message.position)
+            self.scene.move(key, message.position)
             self._publish_scene()
         elif topic == "robot_action":
             self.in_flight.discard(message.action_id)   # now delivered to the robot too
@@ -85,9 +89,7 @@ class CubesPlugin:
 
     def _refuse(self, exc: Refused, action: CubeAction | None) -> None:
         r = exc.refusal
-        candidates = tuple(CubeMessage(letter=k[0], color=k[1],
-                                       position=self.planned.cubes[k]) for k in r.candidates
-                           if k in self.planned.cubes)
+        candidates = tuple(self.planned.message(k) for k in r.candidates if k in self.planned.cubes)
         refusal = CubeRefusal(kind=r.kind, reason=r.reason, action=action, candidates=candidates)
         self.context.blackboard.set("refusal", refusal)
         self.context.publish("cube_refused", refusal)
@@ -136,11 +138,12 @@ class CubesPlugin:
         hits = self.scene.covering(float(cell[0]), float(cell[1]))
         return self._message(hits[0]) if hits else None
 
-    def _position(self, letter: str, color: str) -> Any:
-        pos = self.scene.cubes.get((letter, color))
-        return list(pos) if pos is not None else None
+    def _position(self, letter: str, color: str, nth: int | None = None) -> Any:
+        """Where the cube is; ``nth``: which of several of that letter and colour (from 1, in
+        the scene file's order).  None for a cube the scene does not have."""
+        if (letter, color) not in self.scene.kinds.values():
+            return None
+        return list(self.scene.cubes[self.scene_file.find(letter, color, nth)])
 
     def _message(self, key: Any) -> CubeMessage | None:
-        if key is None:
-            return None
-        return CubeMessage(letter=key[0], color=key[1], position=self.scene.cubes[key])
+        return None if key is None else self.scene.message(key)

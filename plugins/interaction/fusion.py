@@ -130,12 +130,28 @@ def describe(cmd: dict | None) -> str:
 
 
 def which(refusal: Any) -> str:
-    """The question for an ambiguous source: 'Which cube — the black A or the white A?'"""
+    """The question for an ambiguous source: 'Which cube — the black A or the white A?'; cubes
+    of the same letter and colour are told apart by where they are: 'Which one — the black O
+    at (4, 6) or at (12, 6)?'"""
     cands = list(getattr(refusal, "candidates", ()) or ())
-    names = [f"the {c.color} {c.letter}" for c in cands]
-    if len(names) < 2:
+    if len(cands) < 2:
         return "Which cube do you mean? Point at it or tell me its colour and letter."
+    names = [f"the {c.color} {c.letter}" for c in cands]
+    if len(set(names)) == 1:
+        places = [_where(c.position) for c in cands]
+        return f"Which one — {names[0]} " + ", ".join(places[:-1]) + " or " + places[-1] + "?"
+    names = [f"{n} {_where(c.position)}" if names.count(n) > 1 else n for n, c in zip(names, cands)]
     return "Which cube — " + ", ".join(names[:-1]) + " or " + names[-1] + "?"
+
+
+def _where(pos: Any) -> str:
+    """Where a candidate cube is, in the cube logic's words."""
+    x, y, z = pos
+    if (x, y, z) == IN_GRIPPER:
+        return "in the gripper"
+    if (x, y, z) == WITH_USER:
+        return "with you"
+    return f"at ({x:g}, {y:g})" + (f" on level {z:g}" if z > 1 else "")
 
 
 def slot_of(refusal: Any) -> str:

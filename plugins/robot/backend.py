@@ -51,8 +51,9 @@ class Backend(Protocol):
     def abort(self, now: float) -> None:
         """Stop all motion at once (the paper's Abort mode)."""
 
-    def measured_cubes(self) -> dict[tuple[str, str], tuple[float, float, float]] | None:
-        """Centres of the cubes the backend can see, by (letter, colour), table metres.
+    def measured_cubes(self) -> dict[int, tuple[float, float, float]] | None:
+        """Centres of the cubes the backend can see, by cube id (``CubeMessage.id``, the
+        cube's number in the scene file), table metres.
 
         None where the backend cannot measure (a real arm without cube detection).
         """

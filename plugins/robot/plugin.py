@@ -56,11 +56,11 @@ class RobotPlugin:
             raise PluginError(f"scene file not found: {self.scene_path}")
         if config.get("backend") == "rtde" and "rtde" not in config:
             raise PluginError("the rtde backend needs 'rtde: {host: ADDRESS}'")
-        scene = load_scene_file(self.scene_path)
-        self.grid = scene.grid
-        # where each cube should be after the actions done so far, to compare with what
-        # the backend measures
-        self.expected = {(c.letter, c.color): c.position for c in scene.cubes}
+        self.scene = load_scene_file(self.scene_path)
+        self.grid = self.scene.grid
+        # where each cube (by id) should be after the actions done so far, to compare with
+        # what the backend measures
+        self.expected = {c.id: c.position for c in self.scene.cubes}
 
     @hookimpl
     def rosa_topics(self) -> dict[str, type]:
@@ -108,7 +108,9 @@ class RobotPlugin:
 
     def _report(self, state: RobotState, done: RobotAction | None, progress: Progress | None) -> None:
         if done is not None and progress is not None and progress.done and done.cube is not None:
-            self.expected[(done.cube.letter, done.cube.color)] = done.cube.position
+            key = done.cube.id if done.cube.id is not None else self._id_of(done.cube)
+            if key in self.expected:
+                self.expected[key] = done.cube.position
             self.context.publish("cube", done.cube)
         if progress is not None and progress.mismatch:
             self.context.log("after " + done.mode + ": " + "; ".join(progress.mismatch))
@@ -141,13 +143,26 @@ class RobotPlugin:
                 "cube_error_mm": self.cube_error_mm,
                 "max_cube_error_mm": self.max_cube_error_mm}
 
-    def cube_error_mm(self, letter: str, color: str) -> float | None:
-        """How far the measured cube is from where the robot put it, in mm (None: unknown).
+    def _id_of(self, cube: CubeMessage) -> int | None:
+        """The id of a cube named by letter and colour alone (None: no such cube, or several)."""
+        try:
+            return self.scene.find(cube.letter, cube.color)
+        except ValueError:
+            return None
+
+    def cube_error_mm(self, letter: str, color: str, nth: int | None = None) -> float | None:
+        """How far the measured cube is from where the robot put it, in mm (None: unknown);
+        ``nth``: which of several cubes of that letter and colour, from 1 in the scene file."""
+        if not any((c.letter, c.color) == (letter, color) for c in self.scene.cubes):
+            return None
+        return self.error_mm(self.scene.find(letter, color, nth))
+
+    def error_mm(self, key: int) -> float | None:
+        """How far the measured cube ``key`` (its id) is from where the robot put it, in mm.
 
         A cube handed to the user is measured against the hand-over point, in the plane.
         """
         measured = self.backend.measured_cubes() if self.backend is not None else None
-        key = (letter, color)
         if measured is None or key not in measured or key not in self.expected:
             return None
         pos = self.expected[key]
@@ -160,7 +175,7 @@ class RobotPlugin:
 
     def max_cube_error_mm(self) -> float | None:
         """The largest error over every cube on the table (None: nothing measured)."""
-        errors = [self.cube_error_mm(*key) for key, pos in self.expected.items()
+        errors = [self.error_mm(key) for key, pos in self.expected.items()
                   if pos not in (WITH_USER, IN_GRIPPER)]
         errors = [e for e in errors if e is not None]
         return max(errors) if errors else None

@@ -7,7 +7,7 @@ Public API::
     robot.start()                                   # builds the model (nothing downloaded)
     robot.begin(RobotAction(mode="pick", position=(10, 8, 1)), now)
     progress = robot.step(now)                      # call at the loop's rate with its clock
-    robot.measured_cubes()                          # {(letter, colour): centre in table metres}
+    robot.measured_cubes()                          # {cube id: centre in table metres}
     robot.save_png("table.png", camera="overview")  # or render(...) -> RGB array
 
 Modules: :mod:`.model` (the MJCF built from a scene file), :mod:`.textures` (OpenCV-drawn

@@ -152,7 +152,7 @@ class MujocoBackend:
         self._gen = self._run(self.planner.stop(), None, settle=False)
         self._detail = "aborted"
 
-    def measured_cubes(self) -> dict[tuple[str, str], tuple[float, float, float]] | None:
+    def measured_cubes(self) -> dict[int, tuple[float, float, float]] | None:
         if self.sim is None:
             return None
         return {k: (float(c[0]), float(c[1]), float(c[2])) for k, c in self.sim.cubes().items()}
@@ -236,11 +236,11 @@ class MujocoBackend:
         sim = self._need()
         out = []
         for key, expected in self._expected.items():
-            letter, colour = key
+            label = self.scene.label(key)
             c = sim.cube(key)[0]
             if isinstance(expected, str):
                 if not sim.in_hand(key):
-                    out.append(f"{colour} {letter} should be in the gripper but is at "
+                    out.append(f"{label} should be in the gripper but is at "
                                f"({c[0]:.3f}, {c[1]:.3f}, {c[2]:.3f}) m")
                     self._expected[key] = c
                 continue
@@ -249,7 +249,7 @@ class MujocoBackend:
                 continue
             off = float(np.linalg.norm(c - expected))
             if off > self.tolerance:
-                out.append(f"{colour} {letter} is at ({c[0]:.3f}, {c[1]:.3f}, {c[2]:.3f}) m, "
+                out.append(f"{label} is at ({c[0]:.3f}, {c[1]:.3f}, {c[2]:.3f}) m, "
                            f"{off * 1000:.0f} mm from ({expected[0]:.3f}, {expected[1]:.3f}, "
                            f"{expected[2]:.3f}) where it should be")
                 self._expected[key] = c
@@ -262,12 +262,14 @@ class MujocoBackend:
     def _cube_near(self, centre: np.ndarray, radius: float,
                    want: CubeMessage | None = None) -> Key | None:
         """The cube standing nearest ``centre`` (within ``radius``); one matching ``want``'s
-        letter and colour first."""
+        id, or its letter and colour, first."""
         sim = self._need()
         near = sorted((float(np.linalg.norm(c - centre)), k) for k, c in sim.cubes().items()
                       if np.linalg.norm(c - centre) < radius and k != self.held)
         for _, k in near:
-            if want is not None and want.letter in (None, k[0]) and want.color in (None, k[1]):
+            c = self.scene.cube(k)
+            if want is not None and want.id in (None, k) and want.letter in (None, c.letter) \
+                    and want.color in (None, c.color):
                 return k
         return near[0][1] if near else None
 
@@ -291,7 +293,7 @@ class MujocoBackend:
     def _plan_pick(self, action: RobotAction) -> tuple[list, Callable[[], None]]:
         sim, grid = self._need(), self.scene.grid
         if self.held is not None:
-            raise PlanError(f"the gripper already holds the {self.held[1]} {self.held[0]}")
+            raise PlanError(f"the gripper already holds the {self.scene.label(self.held)}")
         if action.mode == "pick":
             assert action.position is not None
             where = self._where(action.position)
@@ -331,7 +333,7 @@ class MujocoBackend:
             where = "the hand-over tray"
         other = self._cube_near(target, grid.cube * 0.9)
         if other is not None:
-            raise PlanError(f"the place at {where} is taken by the {other[1]} {other[0]}"
+            raise PlanError(f"the place at {where} is taken by the {self.scene.label(other)}"
                             if action.mode == "place" else "the hand-over tray is not empty")
 
         def placed() -> None:

@@ -10,7 +10,8 @@ The gripper stands in for an OnRobot RG6: a housing on the flange and two finger
 joints (0-80 mm each, so 0-160 mm opening), coupled by an equality and driven by one
 force-limited position actuator on their mean, so a closing grasp centres the cube and holds it
 by friction.  The TCP (site ``tcp``) lies :data:`TOOL_LENGTH` below the flange, between the
-finger pads.  Cubes are free bodies ``cube_<colour>_<letter>`` (PLA, 40 g) with their letter
+finger pads.  Cubes are free bodies ``cube<id>_<colour>_<letter>`` (PLA, 40 g; the id is the
+cube's number in the scene file, so two black O are two bodies) with their letter
 on every face, :data:`CUBE_GAP` under 5 cm as printed cubes are: two cubes side by side (grid
 points 2 apart) then stand 0.6 mm apart, so setting one down beside another does not shove the
 other (with exactly 5 cm it moves 1-1.5 mm).  The hand-over tray is a painted square (visual
@@ -32,6 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from rosa.engine.messages import CubeMessage
 from rosa.plugins.robot.backend import HANDOVER
 from rosa.plugins.scene.scenefile import SceneFile
 
@@ -57,12 +59,12 @@ class Built:
     """A compiled model and what the backend needs to know about it."""
 
     model: mujoco.MjModel
-    cubes: tuple[tuple[str, str], ...]          # (letter, colour) in body order
+    cubes: dict[int, str]                       # cube id -> body (and free joint) name
     table_extent: tuple[float, float, float, float]   # xmin, xmax, ymin, ymax (metres)
 
 
-def cube_name(letter: str, color: str) -> str:
-    return f"cube_{color}_{letter}"
+def cube_name(cube: CubeMessage) -> str:
+    return f"cube{cube.id}_{cube.color}_{cube.letter}"
 
 
 def _f(*v: float) -> str:
@@ -176,7 +178,7 @@ def _cubes(scene: SceneFile, assets: dict[str, bytes]) -> tuple[str, str]:
     half = (g.cube - CUBE_GAP) / 2
     bodies, textures = [], []
     for cube in scene.cubes:
-        name = cube_name(cube.letter, cube.color)
+        name = cube_name(cube)
         assets[f"{name}.png"] = png(cube_face(cube.letter, cube.color))
         textures.append(f'<texture name="{name}" type="cube" file="{name}.png"/>'
                         f'<material name="{name}" texture="{name}" specular="0.15" shininess="0.2"/>')
@@ -241,7 +243,7 @@ def build_model(scene: SceneFile) -> Built:
     """Compile the model of ``scene`` (nothing is read from disk or the network)."""
     xml, assets = build_xml(scene)
     model = mujoco.MjModel.from_xml_string(xml, assets)
-    cubes = tuple((c.letter, c.color) for c in scene.cubes)
+    cubes = {c.id: cube_name(c) for c in scene.cubes}
     return Built(model, cubes, table_extent(scene))
 
 

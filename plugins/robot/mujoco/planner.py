@@ -32,7 +32,7 @@ from .model import CUBE_GAP, FINGER_TRAVEL, PAD_HALF
 from .motion import Path, duration, joint_move, line_points
 from .sim import HALF_CUBE, Sim, yaw_of
 
-Key = tuple[str, str]
+Key = int                     # a cube id (its number in the scene file)
 Step = Callable[[], Iterator[None]]
 CLEARANCE = 0.05         # m between the lowest thing under the TCP and the tallest cube
 MIN_SAFE = 0.14          # m, lowest safe TCP height

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from ._mj import mujoco as mj
-from .model import Built, cube_name, initial_state
+from .model import Built, initial_state
 
 HALF_CUBE = 0.025
 
@@ -41,8 +41,8 @@ class Sim:
         self.finger_qvel = np.array([m.joint(f"finger_{s}").dofadr[0] for s in ("left", "right")])
         self.kv_over_kp = np.array([-m.actuator_biasprm[i, 2] / m.actuator_gainprm[i, 0]
                                     for i in range(6)])
-        self.cube_bodies = {key: m.body(cube_name(*key)).id for key in built.cubes}
-        self.cube_dofs = {key: m.joint(cube_name(*key)).dofadr[0] for key in built.cubes}
+        self.cube_bodies = {key: m.body(name).id for key, name in built.cubes.items()}
+        self.cube_dofs = {key: m.joint(name).dofadr[0] for key, name in built.cubes.items()}
         self.tcp_site = m.site("tcp").id
         self.grip_target = float(self.data.ctrl[6])
         self._acc = np.zeros(m.nv)
@@ -71,15 +71,15 @@ class Sim:
         return (self.data.site_xpos[self.tcp_site].copy(),
                 self.data.site_xmat[self.tcp_site].reshape(3, 3).copy())
 
-    def cube(self, key: tuple[str, str]) -> tuple[np.ndarray, np.ndarray]:
-        """Centre and rotation matrix of cube ``key`` = (letter, colour)."""
+    def cube(self, key: int) -> tuple[np.ndarray, np.ndarray]:
+        """Centre and rotation matrix of cube ``key`` (its id in the scene file)."""
         b = self.cube_bodies[key]
         return self.data.xpos[b].copy(), self.data.xmat[b].reshape(3, 3).copy()
 
-    def cubes(self) -> dict[tuple[str, str], np.ndarray]:
+    def cubes(self) -> dict[int, np.ndarray]:
         return {key: self.data.xpos[b].copy() for key, b in self.cube_bodies.items()}
 
-    def cube_speed(self, key: tuple[str, str]) -> float:
+    def cube_speed(self, key: int) -> float:
         a = self.cube_dofs[key]
         return float(np.linalg.norm(self.data.qvel[a:a + 3]))
 
@@ -87,14 +87,14 @@ class Sim:
         """Nothing moves (arm, fingers, cubes) faster than a fraction of a mm/s."""
         return bool(np.abs(self.data.qvel).max() < 2e-4)
 
-    def in_hand(self, key: tuple[str, str]) -> bool:
+    def in_hand(self, key: int) -> bool:
         """Whether cube ``key`` sits between the finger pads."""
         p, rot = self.tcp()
         c, _ = self.cube(key)
         local = rot.T @ (c - p)
         return bool(abs(local[0]) < 0.02 and abs(local[1]) < 0.012 and abs(local[2]) < 0.02)
 
-    def between_fingers(self) -> tuple[str, str] | None:
+    def between_fingers(self) -> int | None:
         """The cube between the finger pads, if any."""
         for key in self.cube_bodies:
             if self.in_hand(key):
