@@ -39,6 +39,12 @@ error, write ``a < b and b < c``)::
 - ``+ - * / %`` and unary ``-`` give ``null`` when an operand is ``null``.
 - Functions: ``len abs min max round int float str bool any all lower upper`` (``lower``
   and ``upper`` give ``null`` for ``null``), plus those registered by plugins.
+- Bounds (:mod:`.limits`): an expression has at most ``MAX_EXPR_LENGTH`` characters and
+  ``MAX_EXPR_DEPTH`` levels of brackets, calls, ``not`` and ``-``; ``*`` and ``+`` refuse to
+  build a string or list of over ``MAX_EXPR_ITEMS`` items or an integer of over
+  ``MAX_INT_BITS`` bits, ``%`` is for numbers only (not string formatting) and ``round``
+  takes at most ``MAX_ROUND_DIGITS`` digits.  Over a bound with constants alone
+  (``'x' * 100000000``) is a load error; with values from the scope, an evaluation error.
 """
 
 from __future__ import annotations
@@ -51,6 +57,7 @@ from types import MappingProxyType
 from typing import Any, NamedTuple, NoReturn
 
 from .errors import ConfigError, RosaError, Where
+from .limits import MAX_EXPR_DEPTH, MAX_EXPR_ITEMS, MAX_EXPR_LENGTH, MAX_INT_BITS, MAX_ROUND_DIGITS
 
 Scope = Mapping[str, Any]
 Fn = Callable[[Scope], Any]
@@ -67,12 +74,22 @@ class ExprError(RosaError):
         super().__init__(f"{where}: {message}" if where is not None else message)
 
 
+class _TooLarge(ValueError):
+    """A value over a bound of :mod:`.limits`; refused before it is built."""
+
+
 def _or_null(func: Callable[[Any], Any]) -> Callable[[Any], Any]:
     return lambda value: None if value is None else func(value)
 
 
+def _round(number: Any, ndigits: Any = None) -> Any:
+    if isinstance(ndigits, int) and abs(ndigits) > MAX_ROUND_DIGITS:  # round(5, -10**7): seconds
+        raise _TooLarge(f"ndigits {ndigits} is over the limit of {MAX_ROUND_DIGITS}")
+    return round(number) if ndigits is None else round(number, ndigits)
+
+
 BUILTINS: Mapping[str, Callable[..., Any]] = MappingProxyType({
-    "len": len, "abs": abs, "min": min, "max": max, "round": round, "int": int,
+    "len": len, "abs": abs, "min": min, "max": max, "round": _round, "int": int,
     "float": float, "str": str, "bool": bool, "any": any, "all": all,
     "lower": _or_null(str.lower), "upper": _or_null(str.upper),
 })
@@ -98,6 +115,7 @@ _COMPARE = {"==": operator.eq, "!=": operator.ne, "<": operator.lt, "<=": operat
 _ARITH = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
           "%": operator.mod}
 _SUM, _PRODUCT = frozenset("+-"), frozenset("*/%")
+_SEQUENCES = (str, list, tuple)
 
 
 class _Tok(NamedTuple):
@@ -110,6 +128,11 @@ class _Tok(NamedTuple):
         if self.kind == "end":
             return "end of expression"
         return self.raw if self.kind == "str" else f"'{self.raw}'"
+
+
+def _shown(text: str) -> str:
+    """The expression as quoted in a message; a long one is cut."""
+    return text if len(text) <= 100 else f"{text[:97]}..."
 
 
 def _describe(exc: BaseException) -> str:
@@ -134,7 +157,8 @@ class Expr:
         except ExprError:
             raise
         except Exception as exc:
-            raise ExprError(f"in expression '{self.text}': {_describe(exc)}", self.where) from exc
+            raise ExprError(f"in expression '{_shown(self.text)}': {_describe(exc)}",
+                            self.where) from exc
 
     def __repr__(self) -> str:
         return f"Expr({self.text!r})"
@@ -149,6 +173,9 @@ def compile_expr(text: str, where: Where | None = None,
     """
     if not isinstance(text, str):
         raise ConfigError(where or Where(), f"expected an expression as text, got {text!r}")
+    if len(text) > MAX_EXPR_LENGTH:
+        raise ConfigError(where or Where(), f"an expression of {len(text)} characters is over "
+                                            f"the limit of {MAX_EXPR_LENGTH}")
     table = {**BUILTINS, **functions} if functions else BUILTINS
     parser = _Parser(text, where, table)
     fn = parser.parse()
@@ -171,35 +198,53 @@ def parse_duration(value: object, where: Where | None = None) -> float:
 
 
 def _const(value: Any) -> Fn:
-    return lambda s: value
+    def fn(s: Scope) -> Any:
+        return value
+    fn.constant = True  # type: ignore[attr-defined]  # see _Parser.checked
+    return fn
+
+
+def _constant(fn: Fn) -> bool:
+    return getattr(fn, "constant", False)
+
+
+def _list(items: list[Fn]) -> Fn:
+    def fn(s: Scope) -> list[Any]:
+        return [f(s) for f in items]
+    fn.constant = all(map(_constant, items))  # type: ignore[attr-defined]
+    return fn
 
 
 def _name(name: str) -> Fn:
     return lambda s: s.get(name)
 
 
-def _attribute(inner: Fn, name: str) -> Fn:
+def _attribute(obj: Any, name: str) -> Any:
+    if obj is None:
+        return None
+    if isinstance(obj, (dict, Mapping)):  # dict first: a quick check for the usual case
+        return obj.get(name)
+    return getattr(obj, name, None)
+
+
+def _index(obj: Any, k: Any) -> Any:
+    if obj is None or k is None:
+        return None
+    if isinstance(obj, (dict, Mapping)):
+        return obj.get(k)
+    try:
+        return obj[k]
+    except (IndexError, KeyError):
+        return None
+
+
+def _postfix(inner: Fn, steps: list[tuple[str | None, Fn | None]]) -> Fn:
+    """``inner.a[k].b``: each step an attribute name or an index closure, applied in a loop."""
     def fn(s: Scope) -> Any:
         obj = inner(s)
-        if obj is None:
-            return None
-        if isinstance(obj, (dict, Mapping)):  # dict first: a quick check for the usual case
-            return obj.get(name)
-        return getattr(obj, name, None)
-    return fn
-
-
-def _index(inner: Fn, key: Fn) -> Fn:
-    def fn(s: Scope) -> Any:
-        obj, k = inner(s), key(s)
-        if obj is None or k is None:
-            return None
-        if isinstance(obj, (dict, Mapping)):
-            return obj.get(k)
-        try:
-            return obj[k]
-        except (IndexError, KeyError):
-            return None
+        for name, key in steps:
+            obj = _attribute(obj, name) if key is None else _index(obj, key(s))
+        return obj
     return fn
 
 
@@ -223,12 +268,62 @@ def _unary(op: str, inner: Fn) -> Fn:
     return negate
 
 
-def _binary(op: str, left: Fn, right: Fn) -> Fn:
-    """The closure for ``left op right``, with the null rules of the module docstring."""
-    if op == "or":
-        return lambda s: left(s) or right(s)
-    if op == "and":
-        return lambda s: left(s) and right(s)
+def _either(operands: list[Fn]) -> Fn:
+    """``a or b or c``: the first true operand, else the last, as in Python."""
+    def fn(s: Scope) -> Any:
+        for operand in operands:
+            value = operand(s)
+            if value:
+                return value
+        return value
+    return fn
+
+
+def _both(operands: list[Fn]) -> Fn:
+    """``a and b and c``: the first false operand, else the last, as in Python."""
+    def fn(s: Scope) -> Any:
+        for operand in operands:
+            value = operand(s)
+            if not value:
+                return value
+        return value
+    return fn
+
+
+def _arith(op: str, a: Any, b: Any) -> Any:
+    """``a op b`` with the null rule; a result over the bounds of :mod:`.limits` is refused
+    before it is built."""
+    if a is None or b is None:
+        return None
+    if op == "*":
+        if isinstance(a, int) and isinstance(b, int):
+            if a.bit_length() + b.bit_length() > MAX_INT_BITS:
+                raise _TooLarge(f"the product would be an integer over the limit of "
+                                f"{MAX_INT_BITS} bits")
+        elif isinstance(b, int) and isinstance(a, _SEQUENCES) and len(a) * b > MAX_EXPR_ITEMS \
+                or isinstance(a, int) and isinstance(b, _SEQUENCES) and len(b) * a > MAX_EXPR_ITEMS:
+            raise _TooLarge(f"the result would be over the limit of {MAX_EXPR_ITEMS} items")
+    elif op == "+":
+        if isinstance(a, _SEQUENCES) and isinstance(b, _SEQUENCES) \
+                and len(a) + len(b) > MAX_EXPR_ITEMS:
+            raise _TooLarge(f"the result would be over the limit of {MAX_EXPR_ITEMS} items")
+    elif op == "%" and isinstance(a, (str, bytes)):
+        raise _TooLarge("'%' is for numbers, not for formatting a string")
+    return _ARITH[op](a, b)
+
+
+def _arith_chain(first: Fn, rest: list[tuple[str, Fn]]) -> Fn:
+    """``a + b - c``, left to right in a loop; every operand is evaluated, as before."""
+    def fn(s: Scope) -> Any:
+        value = first(s)
+        for op, operand in rest:
+            value = _arith(op, value, operand(s))
+        return value
+    return fn
+
+
+def _comparison(op: str, left: Fn, right: Fn) -> Fn:
+    """The closure for comparison ``left op right``, with the null rules of the docstring."""
     if op in ("in", "not in"):
         negated = op == "not in"
         def member(s: Scope) -> bool:
@@ -238,17 +333,11 @@ def _binary(op: str, left: Fn, right: Fn) -> Fn:
     if op in ("==", "!="):
         eq = _COMPARE[op]
         return lambda s: eq(left(s), right(s))
-    if op in _COMPARE:
-        order = _COMPARE[op]
-        def ordered(s: Scope) -> Any:
-            a, b = left(s), right(s)
-            return a is not None and b is not None and order(a, b)
-        return ordered
-    arith = _ARITH[op]
-    def arithmetic(s: Scope) -> Any:
+    order = _COMPARE[op]
+    def ordered(s: Scope) -> Any:
         a, b = left(s), right(s)
-        return None if a is None or b is None else arith(a, b)
-    return arithmetic
+        return a is not None and b is not None and order(a, b)
+    return ordered
 
 
 # --- tokenizer and recursive-descent parser -----------------------------------------------
@@ -259,10 +348,11 @@ class _Parser:
 
     def __init__(self, text: str, where: Where | None, functions: Mapping[str, Callable]):
         self.text, self.where, self.functions = text, where, functions
-        self.prefix = f"in expression '{text}': "
+        self.prefix = f"in expression '{_shown(text)}': "
         self.names: set[str] = set()
         self.tokens = self.tokenize()
         self.pos = 0
+        self.depth = 0
 
     def fail(self, expected: str, col: int, found: str) -> NoReturn:
         raise ConfigError(self.where or Where(),
@@ -277,6 +367,9 @@ class _Parser:
             if text[i].isspace():
                 i += 1
                 continue
+            if text.startswith("**", i):
+                raise ConfigError(self.where or Where(), f"{self.prefix}there is no power "
+                                  f"operator '**' (column {i + 1}); write x * x")
             m = _TOKEN.match(text, i)
             if m is None:
                 if text[i] in "'\"":
@@ -325,21 +418,47 @@ class _Parser:
             self.fail_at("an operator or end of expression", self.peek())
         return fn
 
+    def descend(self) -> None:
+        """One level deeper (brackets, a call, ``not``, ``-``): refused past the bound."""
+        self.depth += 1
+        if self.depth > MAX_EXPR_DEPTH:
+            raise ConfigError(self.where or Where(),
+                              f"{self.prefix}nested more than {MAX_EXPR_DEPTH} levels deep "
+                              f"at column {self.peek().col + 1}")
+
+    def checked(self, fn: Fn, operands: list[Fn]) -> Fn:
+        """``fn``, evaluated once now if its operands are constants, so that a result over
+        a bound (``'x' * 100000000``) is a load error rather than a failure on every tick."""
+        if all(map(_constant, operands)):
+            fn.constant = True  # type: ignore[attr-defined]
+            try:
+                fn({})
+            except _TooLarge as exc:
+                raise ConfigError(self.where or Where(), f"{self.prefix}{exc}") from None
+            except Exception:  # noqa: S110 - 1 / 0 stays an evaluation error, as it always was
+                pass
+        return fn
+
     def or_(self) -> Fn:
-        left = self.and_()
+        self.descend()
+        operands = [self.and_()]
         while self.accept("name", "or"):
-            left = _binary("or", left, self.and_())
-        return left
+            operands.append(self.and_())
+        self.depth -= 1
+        return operands[0] if len(operands) == 1 else _either(operands)
 
     def and_(self) -> Fn:
-        left = self.not_()
+        operands = [self.not_()]
         while self.accept("name", "and"):
-            left = _binary("and", left, self.not_())
-        return left
+            operands.append(self.not_())
+        return operands[0] if len(operands) == 1 else _both(operands)
 
     def not_(self) -> Fn:
         if self.accept("name", "not"):
-            return _unary("not", self.not_())
+            self.descend()
+            fn = _unary("not", self.not_())
+            self.depth -= 1
+            return fn
         return self.comparison()
 
     def comparison_op(self) -> str | None:
@@ -361,22 +480,28 @@ class _Parser:
         tok = self.peek()
         if self.comparison_op() is not None:
             self.fail_at("'and' or 'or' (comparisons cannot be chained)", tok)
-        return _binary(op, left, right)
+        return _comparison(op, left, right)
 
     def product(self) -> Fn:
         return self.arith(_PRODUCT, self.unary)
 
     def arith(self, ops: frozenset[str], operand: Callable[[], Fn]) -> Fn:
-        left = operand()
+        first, rest = operand(), []
         while (tok := self.peek()).kind == "op" and tok.value in ops:
             self.pos += 1
-            left = _binary(tok.value, left, operand())
-        return left
+            rest.append((tok.value, operand()))
+        if not rest:
+            return first
+        return self.checked(_arith_chain(first, rest), [first, *(f for _, f in rest)])
 
     def unary(self) -> Fn:
         if self.accept("op", "-"):
-            return _unary("-", self.unary())
+            self.descend()
+            inner = self.unary()
+            self.depth -= 1
+            return self.checked(_unary("-", inner), [inner])
         fn = self.atom()
+        steps: list[tuple[str | None, Fn | None]] = []
         while True:  # postfix: attribute and index
             if self.accept("op", "."):
                 tok = self.take()
@@ -384,13 +509,12 @@ class _Parser:
                     self.fail_at("an attribute name", tok)
                 if tok.value.startswith("_"):
                     self.fail_at("a public attribute name (not starting with '_')", tok)
-                fn = _attribute(fn, tok.value)
+                steps.append((tok.value, None))
             elif self.accept("op", "["):
-                key = self.or_()
+                steps.append((None, self.or_()))
                 self.expect("]")
-                fn = _index(fn, key)
             else:
-                return fn
+                return _postfix(fn, steps) if steps else fn
 
     def items(self, close: str) -> list[Fn]:
         """Comma-separated expressions up to ``close``; a trailing comma is allowed."""
@@ -421,6 +545,5 @@ class _Parser:
             self.expect(")")
             return fn
         if tok[:2] == ("op", "["):
-            items = self.items("]")
-            return lambda s: [f(s) for f in items]
+            return _list(self.items("]"))
         self.fail_at("a value", tok)

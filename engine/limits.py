@@ -38,3 +38,8 @@ in an expression; ``'x' * 100000000`` would otherwise take 100 MB on every tick.
 
 MAX_INT_BITS = 1024
 """Size of an integer that ``*`` may produce in an expression: the range of a float."""
+
+MAX_ROUND_DIGITS = 400
+"""Digits ``round`` may be asked for in an expression: past 400 every float and every bounded
+integer rounds to itself or to 0, while ``round(5, -10000000)`` keeps Python busy for
+seconds."""

@@ -3,8 +3,9 @@
 The reloader polls the modification times of the workstation's chart and tree files on the
 workstation clock.  A file that loads and resolves replaces its running chart or tree; a
 running chart keeps its active state when the new file still has it.  A file with any error
-is reported as a ``reload`` trace event naming file and line, and the old behaviour keeps
-running unchanged.
+is reported as one ``reload`` trace event, on one line, naming file and line, and the old
+behaviour keeps running unchanged; so is a file over a bound of :mod:`.limits` (a NUL byte,
+an alias bomb, 10 000 nested brackets), and even an unexpected exception while loading.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .errors import ConfigError, ConfigErrors, RosaError
+from .errors import ConfigError, ConfigErrors, RosaError, Where
 from .loop import Engine
 from .statechart import load_chart
 from .trees import load_tree
@@ -55,22 +56,29 @@ class Reloader:
 
     def reload(self, path: Path) -> bool:
         """Load ``path`` again and swap it in; False (and a trace event) if it is refused."""
-        engine = self.engine
-        trace = engine.runtime.trace
+        trace = self.engine.runtime.trace
         try:
             if self.kinds[path] == "chart":
                 self._reload_chart(path)
             else:
                 self._reload_tree(path)
-        except (ConfigError, ConfigErrors) as exc:
-            trace.emit("reload", str(path), ok=False,
-                       message=f"{exc} — the previous version keeps running")
+        except ConfigErrors as exc:
+            self._refused(path, "; ".join(str(e) for e in exc.errors))
             return False
         except RosaError as exc:
-            trace.emit("reload", str(path), ok=False, message=str(exc))
+            self._refused(path, str(exc))
+            return False
+        except Exception as exc:  # a loader's bug (or a RecursionError) must not stop the loop
+            self._refused(path, f"{path}: could not be loaded ({type(exc).__name__}: {exc})")
             return False
         trace.emit("reload", str(path), ok=True, message=f"reloaded {path.name}")
         return True
+
+    def _refused(self, path: Path, message: str) -> None:
+        """One ``reload`` trace event, on one line, for a file that is not swapped in."""
+        message = " ".join(message.split())
+        self.engine.runtime.trace.emit("reload", str(path), ok=False,
+                                       message=f"{message} — the previous version keeps running")
 
     def _reload_chart(self, path: Path) -> None:
         engine = self.engine
@@ -100,6 +108,5 @@ class Reloader:
         engine.replace_tree(spec)
 
 
-def _at(path: Path):
-    from .errors import Where
+def _at(path: Path) -> Where:
     return Where(str(path), 1, "tree")
