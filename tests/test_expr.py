@@ -372,3 +372,62 @@ def test_parse_duration_rejects(value):
         parse_duration(value, WHERE)
     assert str(info.value) == ("b.yaml:7: states.idle.on.face[0].guard: expected a duration "
                                f"such as 2.5s or 300ms, got {value!r}")
+
+
+# --- bounds (engine/limits.py) --------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("x * 'ab'", "the result would be over the limit of 100000 items"),
+    ("[0] * x", "the result would be over the limit of 100000 items"),
+    ("s + s", "the result would be over the limit of 100000 items"),
+    ("x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x *"
+     " x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x * x",
+     "the product would be an integer over the limit of 1024 bits"),
+    ("s % 1", "'%' is for numbers, not for formatting a string"),
+    ("round(5, -x)", "round() failed: ndigits -100000000 is over the limit of 400"),
+])
+def test_results_over_a_bound_are_refused_when_evaluated(text, fragment):
+    expr = compile_expr(text, WHERE)
+    with pytest.raises(ExprError) as info:
+        expr.eval({"x": 100_000_000, "s": "%0999d" + "y" * 60_000})
+    assert str(info.value).startswith("b.yaml:7: states.idle.on.face[0].guard: in expression ")
+    assert fragment in str(info.value)
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("'x' * 100000000", "the result would be over the limit of 100000 items"),
+    ("('ab' * 1000) * 1000", "the result would be over the limit of 100000 items"),
+    ("['x'] * -(-100000000)", "the result would be over the limit of 100000 items"),
+    ("'%0999999999d' % 1", "'%' is for numbers"),
+    ("10**10**10", "there is no power operator '**' (column 3); write x * x"),
+    ("(" * 51 + "1" + ")" * 51, "nested more than 50 levels deep at column 51"),
+    ("not " * 51 + "x", "nested more than 50 levels deep"),
+    ("f(" * 51 + ")" * 51, "nested more than 50 levels deep"),
+])
+def test_constants_over_a_bound_are_refused_when_loading(text, fragment):
+    with pytest.raises(ConfigError) as info:
+        compile_expr(text, WHERE, functions={"f": min})
+    message = str(info.value)
+    assert message.startswith("b.yaml:7: states.idle.on.face[0].guard: in expression ")
+    assert fragment in message and "\n" not in message
+
+
+def test_5000_nested_parentheses_are_refused_without_a_traceback():
+    with pytest.raises(ConfigError, match=r"^b\.yaml:7: .*an expression of 10001 characters is "
+                                          r"over the limit of 10000$"):
+        compile_expr("(" * 5000 + "x" + ")" * 5000, WHERE)
+
+
+def test_nesting_within_the_bound_and_long_chains_evaluate():
+    assert ev("(" * 49 + "1" + ")" * 49) == 1
+    assert ev("+".join(["1"] * 3000)) == 3000                   # evaluated in a loop
+    assert ev(" or ".join(["x"] * 1500 + ["1"]), x=0) == 1
+    assert ev(".".join(["a"] * 3000), a={"a": None}) is None
+    assert ev("'ab' * 3 + 'c' * 2") == "abababcc"
+
+
+def test_a_long_expression_is_shown_cut_in_its_message():
+    with pytest.raises(ConfigError) as info:
+        compile_expr("x + " * 50 + "+", WHERE)
+    assert "in expression 'x + x + " in str(info.value) and "...':" in str(info.value)

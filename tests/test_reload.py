@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import os
 
+import pytest
 from helpers import engine_for, step, write
 from rosa.engine.reload import Reloader
+from test_limits import HOSTILE, assert_one_line_naming
 
 CHART = """
 statechart: c
@@ -98,4 +100,33 @@ def test_broken_yaml_in_a_chart_keeps_the_old_chart(tmp_path):
     step(engine, clock, 0.3)
     msg = rec.of("reload")[-1].data["message"]
     assert "c.yaml:" in msg and "YAML syntax error" in msg
+    assert engine.states() == {"c": "a"}
+
+
+@pytest.mark.parametrize("name", list(HOSTILE))
+def test_a_hostile_edit_is_one_line_and_the_old_tree_keeps_running(name, tmp_path):
+    engine, rec, clock, tree = setup(tmp_path)
+    step(engine, clock, 0.5)
+    n = engine.runtime.blackboard["n"]
+    text, line, says = HOSTILE[name]
+    before = os.stat(tree).st_mtime_ns
+    tree.write_text(text, encoding="utf-8")
+    os.utime(tree, ns=(before + 10**9, before + 10**9))
+    step(engine, clock, 0.5)
+    reloads = rec.of("reload")
+    assert len(reloads) == 1 and reloads[0].data["ok"] is False
+    message = reloads[0].data["message"]
+    assert_one_line_naming(message, "t.yaml", line, says)
+    assert "previous version keeps running" in message
+    assert engine.runtime.blackboard["n"] >= n + 14        # the old tree still counts every tick
+
+
+def test_a_chart_edited_to_hold_a_nul_byte_keeps_the_old_chart(tmp_path):
+    engine, rec, clock, tree = setup(tmp_path)
+    (tmp_path / "c.yaml").write_text(CHART.replace("initial: a", "initial: a\0"), "utf-8")
+    os.utime(tmp_path / "c.yaml", ns=(10**18, 10**18))
+    step(engine, clock, 0.3)
+    reloads = rec.of("reload")
+    assert len(reloads) == 1 and reloads[0].data["ok"] is False
+    assert_one_line_naming(reloads[0].data["message"], "c.yaml", 3, "#x0000")
     assert engine.states() == {"c": "a"}
