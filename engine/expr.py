@@ -50,17 +50,15 @@ error, write ``a < b and b < c``)::
 from __future__ import annotations
 
 import math
-import operator
 import re
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import Any, NamedTuple, NoReturn
 
+from . import exprfns as fns
 from .errors import ConfigError, RosaError, Where
-from .limits import MAX_EXPR_DEPTH, MAX_EXPR_ITEMS, MAX_EXPR_LENGTH, MAX_INT_BITS, MAX_ROUND_DIGITS
-
-Scope = Mapping[str, Any]
-Fn = Callable[[Scope], Any]
+from .exprfns import Fn, Scope
+from .limits import MAX_EXPR_DEPTH, MAX_EXPR_LENGTH
 
 __all__ = ["BUILTINS", "Expr", "ExprError", "compile_expr", "parse_duration"]
 
@@ -74,24 +72,10 @@ class ExprError(RosaError):
         super().__init__(f"{where}: {message}" if where is not None else message)
 
 
-class _TooLarge(ValueError):
-    """A value over a bound of :mod:`.limits`; refused before it is built."""
-
-
-def _or_null(func: Callable[[Any], Any]) -> Callable[[Any], Any]:
-    return lambda value: None if value is None else func(value)
-
-
-def _round(number: Any, ndigits: Any = None) -> Any:
-    if isinstance(ndigits, int) and abs(ndigits) > MAX_ROUND_DIGITS:  # round(5, -10**7): seconds
-        raise _TooLarge(f"ndigits {ndigits} is over the limit of {MAX_ROUND_DIGITS}")
-    return round(number) if ndigits is None else round(number, ndigits)
-
-
 BUILTINS: Mapping[str, Callable[..., Any]] = MappingProxyType({
-    "len": len, "abs": abs, "min": min, "max": max, "round": _round, "int": int,
+    "len": len, "abs": abs, "min": min, "max": max, "round": fns.bounded_round, "int": int,
     "float": float, "str": str, "bool": bool, "any": any, "all": all,
-    "lower": _or_null(str.lower), "upper": _or_null(str.upper),
+    "lower": fns.or_null(str.lower), "upper": fns.or_null(str.upper),
 })
 
 _UNITS = {"ms": 0.001, "s": 1.0, "min": 60.0}
@@ -110,12 +94,7 @@ _HINTS = {"=": "'=='", "&": "'and'", "|": "'or'", "!": "'not' or '!='"}
 _CONSTANTS = {"true": True, "True": True, "false": False, "False": False,
               "null": None, "None": None}
 _KEYWORDS = frozenset({"and", "or", "not", "in"})
-_COMPARE = {"==": operator.eq, "!=": operator.ne, "<": operator.lt, "<=": operator.le,
-            ">": operator.gt, ">=": operator.ge}
-_ARITH = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
-          "%": operator.mod}
 _SUM, _PRODUCT = frozenset("+-"), frozenset("*/%")
-_SEQUENCES = (str, list, tuple)
 
 
 class _Tok(NamedTuple):
@@ -194,60 +173,6 @@ def parse_duration(value: object, where: Where | None = None) -> float:
     raise ConfigError(where or Where(), f"expected a duration such as 2.5s or 300ms, got {value!r}")
 
 
-# --- closures that the parser composes; each takes the scope and returns a value ---------
-
-
-def _const(value: Any) -> Fn:
-    def fn(s: Scope) -> Any:
-        return value
-    fn.constant = True  # type: ignore[attr-defined]  # see _Parser.checked
-    return fn
-
-
-def _constant(fn: Fn) -> bool:
-    return getattr(fn, "constant", False)
-
-
-def _list(items: list[Fn]) -> Fn:
-    def fn(s: Scope) -> list[Any]:
-        return [f(s) for f in items]
-    fn.constant = all(map(_constant, items))  # type: ignore[attr-defined]
-    return fn
-
-
-def _name(name: str) -> Fn:
-    return lambda s: s.get(name)
-
-
-def _attribute(obj: Any, name: str) -> Any:
-    if obj is None:
-        return None
-    if isinstance(obj, (dict, Mapping)):  # dict first: a quick check for the usual case
-        return obj.get(name)
-    return getattr(obj, name, None)
-
-
-def _index(obj: Any, k: Any) -> Any:
-    if obj is None or k is None:
-        return None
-    if isinstance(obj, (dict, Mapping)):
-        return obj.get(k)
-    try:
-        return obj[k]
-    except (IndexError, KeyError):
-        return None
-
-
-def _postfix(inner: Fn, steps: list[tuple[str | None, Fn | None]]) -> Fn:
-    """``inner.a[k].b``: each step an attribute name or an index closure, applied in a loop."""
-    def fn(s: Scope) -> Any:
-        obj = inner(s)
-        for name, key in steps:
-            obj = _attribute(obj, name) if key is None else _index(obj, key(s))
-        return obj
-    return fn
-
-
 def _call(name: str, func: Callable[..., Any], args: list[Fn], prefix: str,
           where: Where | None) -> Fn:
     def fn(s: Scope) -> Any:
@@ -257,87 +182,6 @@ def _call(name: str, func: Callable[..., Any], args: list[Fn], prefix: str,
         except Exception as exc:
             raise ExprError(f"{prefix}{name}() failed: {_describe(exc)}", where) from exc
     return fn
-
-
-def _unary(op: str, inner: Fn) -> Fn:
-    if op == "not":
-        return lambda s: not inner(s)
-    def negate(s: Scope) -> Any:
-        v = inner(s)
-        return None if v is None else -v
-    return negate
-
-
-def _either(operands: list[Fn]) -> Fn:
-    """``a or b or c``: the first true operand, else the last, as in Python."""
-    def fn(s: Scope) -> Any:
-        for operand in operands:
-            value = operand(s)
-            if value:
-                return value
-        return value
-    return fn
-
-
-def _both(operands: list[Fn]) -> Fn:
-    """``a and b and c``: the first false operand, else the last, as in Python."""
-    def fn(s: Scope) -> Any:
-        for operand in operands:
-            value = operand(s)
-            if not value:
-                return value
-        return value
-    return fn
-
-
-def _arith(op: str, a: Any, b: Any) -> Any:
-    """``a op b`` with the null rule; a result over the bounds of :mod:`.limits` is refused
-    before it is built."""
-    if a is None or b is None:
-        return None
-    if op == "*":
-        if isinstance(a, int) and isinstance(b, int):
-            if a.bit_length() + b.bit_length() > MAX_INT_BITS:
-                raise _TooLarge(f"the product would be an integer over the limit of "
-                                f"{MAX_INT_BITS} bits")
-        elif isinstance(b, int) and isinstance(a, _SEQUENCES) and len(a) * b > MAX_EXPR_ITEMS \
-                or isinstance(a, int) and isinstance(b, _SEQUENCES) and len(b) * a > MAX_EXPR_ITEMS:
-            raise _TooLarge(f"the result would be over the limit of {MAX_EXPR_ITEMS} items")
-    elif op == "+":
-        if isinstance(a, _SEQUENCES) and isinstance(b, _SEQUENCES) \
-                and len(a) + len(b) > MAX_EXPR_ITEMS:
-            raise _TooLarge(f"the result would be over the limit of {MAX_EXPR_ITEMS} items")
-    elif op == "%" and isinstance(a, (str, bytes)):
-        raise _TooLarge("'%' is for numbers, not for formatting a string")
-    return _ARITH[op](a, b)
-
-
-def _arith_chain(first: Fn, rest: list[tuple[str, Fn]]) -> Fn:
-    """``a + b - c``, left to right in a loop; every operand is evaluated, as before."""
-    def fn(s: Scope) -> Any:
-        value = first(s)
-        for op, operand in rest:
-            value = _arith(op, value, operand(s))
-        return value
-    return fn
-
-
-def _comparison(op: str, left: Fn, right: Fn) -> Fn:
-    """The closure for comparison ``left op right``, with the null rules of the docstring."""
-    if op in ("in", "not in"):
-        negated = op == "not in"
-        def member(s: Scope) -> bool:
-            item, box = left(s), right(s)
-            return negated if box is None else (item in box) is not negated
-        return member
-    if op in ("==", "!="):
-        eq = _COMPARE[op]
-        return lambda s: eq(left(s), right(s))
-    order = _COMPARE[op]
-    def ordered(s: Scope) -> Any:
-        a, b = left(s), right(s)
-        return a is not None and b is not None and order(a, b)
-    return ordered
 
 
 # --- tokenizer and recursive-descent parser -----------------------------------------------
@@ -429,11 +273,11 @@ class _Parser:
     def checked(self, fn: Fn, operands: list[Fn]) -> Fn:
         """``fn``, evaluated once now if its operands are constants, so that a result over
         a bound (``'x' * 100000000``) is a load error rather than a failure on every tick."""
-        if all(map(_constant, operands)):
+        if all(map(fns.constant, operands)):
             fn.constant = True  # type: ignore[attr-defined]
             try:
                 fn({})
-            except _TooLarge as exc:
+            except fns.TooLarge as exc:
                 raise ConfigError(self.where or Where(), f"{self.prefix}{exc}") from None
             except Exception:  # noqa: S110 - 1 / 0 stays an evaluation error, as it always was
                 pass
@@ -445,25 +289,25 @@ class _Parser:
         while self.accept("name", "or"):
             operands.append(self.and_())
         self.depth -= 1
-        return operands[0] if len(operands) == 1 else _either(operands)
+        return operands[0] if len(operands) == 1 else fns.either(operands)
 
     def and_(self) -> Fn:
         operands = [self.not_()]
         while self.accept("name", "and"):
             operands.append(self.not_())
-        return operands[0] if len(operands) == 1 else _both(operands)
+        return operands[0] if len(operands) == 1 else fns.both(operands)
 
     def not_(self) -> Fn:
         if self.accept("name", "not"):
             self.descend()
-            fn = _unary("not", self.not_())
+            fn = fns.unary("not", self.not_())
             self.depth -= 1
             return fn
         return self.comparison()
 
     def comparison_op(self) -> str | None:
         tok, after = self.peek(), self.tokens[min(self.pos + 1, len(self.tokens) - 1)]
-        if tok.kind == "op" and tok.value in _COMPARE or tok[:2] == ("name", "in"):
+        if tok.kind == "op" and tok.value in fns.COMPARE or tok[:2] == ("name", "in"):
             self.pos += 1
             return tok.value
         if tok[:2] == ("name", "not") and after[:2] == ("name", "in"):
@@ -480,7 +324,7 @@ class _Parser:
         tok = self.peek()
         if self.comparison_op() is not None:
             self.fail_at("'and' or 'or' (comparisons cannot be chained)", tok)
-        return _comparison(op, left, right)
+        return fns.comparison(op, left, right)
 
     def product(self) -> Fn:
         return self.arith(_PRODUCT, self.unary)
@@ -492,17 +336,17 @@ class _Parser:
             rest.append((tok.value, operand()))
         if not rest:
             return first
-        return self.checked(_arith_chain(first, rest), [first, *(f for _, f in rest)])
+        return self.checked(fns.arith_chain(first, rest), [first, *(f for _, f in rest)])
 
     def unary(self) -> Fn:
         if self.accept("op", "-"):
             self.descend()
             inner = self.unary()
             self.depth -= 1
-            return self.checked(_unary("-", inner), [inner])
+            return self.checked(fns.unary("-", inner), [inner])
         fn = self.atom()
         steps: list[tuple[str | None, Fn | None]] = []
-        while True:  # postfix: attribute and index
+        while True:  # fns.postfix: attribute and index
             if self.accept("op", "."):
                 tok = self.take()
                 if tok.kind != "name":
@@ -514,7 +358,7 @@ class _Parser:
                 steps.append((None, self.or_()))
                 self.expect("]")
             else:
-                return _postfix(fn, steps) if steps else fn
+                return fns.postfix(fn, steps) if steps else fn
 
     def items(self, close: str) -> list[Fn]:
         """Comma-separated expressions up to ``close``; a trailing comma is allowed."""
@@ -529,13 +373,13 @@ class _Parser:
     def atom(self) -> Fn:
         tok = self.take()
         if tok.kind in ("num", "str"):
-            return _const(tok.value)
+            return fns.const(tok.value)
         if tok.kind == "name" and tok.value not in _KEYWORDS:
             if tok.value in _CONSTANTS:
-                return _const(_CONSTANTS[tok.value])
+                return fns.const(_CONSTANTS[tok.value])
             if not self.accept("op", "("):
                 self.names.add(tok.value)
-                return _name(tok.value)
+                return fns.name_of(tok.value)
             func = self.functions.get(tok.value)
             if func is None:
                 self.fail_at(f"a function ({', '.join(sorted(self.functions))})", tok)
@@ -545,5 +389,5 @@ class _Parser:
             self.expect(")")
             return fn
         if tok[:2] == ("op", "["):
-            return _list(self.items("]"))
+            return fns.list_of(self.items("]"))
         self.fail_at("a value", tok)
