@@ -54,6 +54,7 @@ class _Loader(yaml.SafeLoader):
     def __init__(self, stream: str) -> None:
         super().__init__(stream)
         self.depth = 0
+        self.aliased = False
         self.sizes: dict[int, int] = {}  # id(node) -> values in it, aliases expanded
 
     def compose_node(self, parent, index):  # type: ignore[override]
@@ -64,6 +65,7 @@ class _Loader(yaml.SafeLoader):
             if id(node) not in self.sizes:  # still being composed: the alias is inside it
                 raise ConfigError(Where(self.file_name, line),
                                   f"the alias *{event.anchor} is used inside the value it names")
+            self.aliased = True
             return node
         self.depth += 1
         if self.depth > MAX_YAML_DEPTH:
@@ -78,9 +80,9 @@ class _Loader(yaml.SafeLoader):
         else:
             size = 1
         if size > MAX_YAML_NODES:
+            expanded = " once its aliases are expanded (an alias bomb?)" if self.aliased else ""
             raise ConfigError(Where(self.file_name, line),
-                              f"this value holds more than {MAX_YAML_NODES} values once its "
-                              "aliases are expanded (an alias bomb?)")
+                              f"this value holds more than {MAX_YAML_NODES} values{expanded}")
         self.sizes[id(node)] = size
         return node
 
