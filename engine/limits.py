@@ -1,4 +1,4 @@
-"""Bounds on what a YAML file or an expression may ask of the engine.
+"""Bounds on what a YAML file, an expression or a flood of messages may ask of the engine.
 
 A behaviour, workstation, scenario or scene file is read on the loop's thread (at start and
 on hot reload), and an expression is evaluated on every tick.  Without bounds, a file of a
@@ -43,3 +43,12 @@ MAX_ROUND_DIGITS = 400
 """Digits ``round`` may be asked for in an expression: past 400 every float and every bounded
 integer rounds to itself or to 0, while ``round(5, -10000000)`` keeps Python busy for
 seconds."""
+
+QUEUE_LIMIT = 10_000
+"""Messages that may wait on the bus.  A live workstation has a few dozen per tick; a queue
+this long means a source floods it, and what it adds past the limit is dropped (counted, and
+traced once per tick by the loop), except stops, which are never dropped."""
+
+DRAIN_LIMIT = 500
+"""Messages delivered by one drain of the bus, so that a burst is spread over ticks instead
+of stopping the loop (each message is a blackboard write, a trace event and chart events)."""

@@ -129,3 +129,38 @@ def test_aliases_and_nesting_within_the_bounds_still_load():
                       (MAX_YAML_DEPTH - 1) + "\n")
     assert data["n"] == {"x": 1}
     assert parse_yaml(billion_laughs(levels=5))["a4"][0][0][0][0] == ["lol"] * 9
+
+
+# -- the bus ------------------------------------------------------------------------------
+
+def test_a_flood_of_messages_is_bounded_dropped_with_a_log_and_never_drops_a_stop(tmp_path):
+    """100 000 messages published at once: the queue keeps QUEUE_LIMIT, the rest are dropped
+    and traced once, by topic; a tick delivers at most DRAIN_LIMIT of them; a stop sent into
+    the full queue still reaches the robot."""
+    from rosa.engine.limits import DRAIN_LIMIT, QUEUE_LIMIT
+    from rosa.engine.loop import Engine
+    from rosa.engine.messages import Attention, RobotAction
+    from rosa.engine.trace import Recorder
+
+    ws = (REPO / "workstations/ws1.yaml").read_text().replace("../", str(REPO) + "/")
+    ws = ws.replace("config: {backend: mujoco,", "config: {backend: dryrun,")
+    path = write(tmp_path, "ws1.yaml", ws)
+    loaded = load_workstation(path, SimClock())
+    rec = Recorder()
+    loaded.runtime.trace.listen(rec)
+    engine = Engine(loaded)
+    engine.start()
+    bus = engine.runtime.bus
+    flood = Attention(person_id=5, score=0.1, attentive=False)
+    queued = sum(bus.publish("attention", flood, "plugin:scene") for _ in range(100_000))
+    assert queued == bus.transport.pending() <= QUEUE_LIMIT
+    assert bus.publish("robot_action", RobotAction(mode="abort"), "plugin:scene")   # a stop
+    engine.tick()
+    delivered = len(rec.of("message", "attention"))
+    assert 0 < delivered <= DRAIN_LIMIT * 5          # the first drain and the settle passes
+    dropped = [e.data["message"] for e in rec.of("error", "bus")]
+    assert len(dropped) == 1 and f"dropped {100_000 - queued} on attention" in dropped[0]
+    for _ in range(QUEUE_LIMIT // DRAIN_LIMIT + 1):
+        engine.tick()
+    assert [e.data["message"].mode for e in rec.of("message", "robot_action")][-1] == "abort"
+    engine.stop()
