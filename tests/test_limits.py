@@ -153,7 +153,7 @@ def test_a_flood_of_messages_is_bounded_dropped_with_a_log_and_never_drops_a_sto
     bus = engine.runtime.bus
     flood = Attention(person_id=5, score=0.1, attentive=False)
     queued = sum(bus.publish("attention", flood, "plugin:scene") for _ in range(100_000))
-    assert queued == bus.transport.pending() <= QUEUE_LIMIT
+    assert queued < QUEUE_LIMIT and bus.transport.pending() == QUEUE_LIMIT
     assert bus.publish("robot_action", RobotAction(mode="abort"), "plugin:scene")   # a stop
     engine.tick()
     delivered = len(rec.of("message", "attention"))
