@@ -255,9 +255,7 @@ class Engine:
             now = self.clock.now()
             parts = old.state.split(".")
             for depth in range(1, len(parts) + 1):
-                state = spec.all_states[".".join(parts[:depth])]
-                if state.timers:
-                    new._timers[state.full] = [(now + d, t.event) for d, t in state.timers]
+                new.arm_timers(spec.all_states[".".join(parts[:depth])], now)
             for name in before:
                 self._tree_use(name, False)
             for name in _active_trees(new):

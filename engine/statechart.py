@@ -233,7 +233,10 @@ class Chart:
         self.runtime = runtime
         self.source = f"chart:{spec.name}"
         self.on_tree = on_tree          # (tree name, active) when a state with a tree is entered/left
-        self._timers: dict[str, list[tuple[float, str]]] = {}
+        # active state -> its armed timeouts (deadline, arming, event); ``arming`` counts the
+        # entries, so a timeout armed when a state re-enters itself is not the one it replaces
+        self._timers: dict[str, list[tuple[float, int, str]]] = {}
+        self._armings = 0
         self._fired = False
         self._events = spec.events
         self.model = _Model()
@@ -297,9 +300,7 @@ class Chart:
 
     def _entered(self, s: StateSpec, ev: Any) -> None:
         self.runtime.trace.emit("enter", self.source, state=s.full)
-        now = self.runtime.now()
-        if s.timers:
-            self._timers[s.full] = [(now + delay, t.event) for delay, t in s.timers]
+        self.arm_timers(s, self.runtime.now())
         ctx, scope = self._ctx(ev)
         run_actions(s.enter, ctx, scope, stop_on_failure=False)
         if s.tree and self.on_tree:
@@ -320,6 +321,16 @@ class Chart:
                                 target=t.target or "(internal)", state=self.state)
         ctx, scope = self._ctx(ev)
         run_actions(t.actions, ctx, scope, stop_on_failure=False)
+
+    def arm_timers(self, s: StateSpec, now: float) -> None:
+        """Start state ``s``'s timeouts from ``now``, replacing any it had: on every entry,
+        re-entry into itself included.  The transitions of one ``after`` key share one event,
+        so they make one timeout."""
+        if not s.timers:
+            return
+        self._armings += 1
+        delays = {t.event: delay for delay, t in s.timers}
+        self._timers[s.full] = [(now + d, self._armings, e) for e, d in delays.items()]
 
     # public
     @property
@@ -368,14 +379,16 @@ class Chart:
         return self._fired
 
     def tick(self, now: float) -> None:
-        """Fire the timeouts that are due, in the order they fall due."""
+        """Fire the timeouts that are due, in the order they fall due.  One whose state was
+        left (or re-entered, arming it anew) by an earlier one is not fired."""
         if not self._timers:
             return
-        due = sorted((deadline, event) for timers in self._timers.values()
-                     for deadline, event in timers if deadline <= now)
-        for _, event in due:
-            if any(e == event for timers in self._timers.values() for _, e in timers):
-                for key in list(self._timers):
-                    self._timers[key] = [(d, e) for d, e in self._timers[key] if e != event]
-                scope = self.runtime.scope(None, self.state)
-                self.model.trigger(event, data=None, scope=scope)
+        due = sorted((deadline, arming, event, state) for state, timers in self._timers.items()
+                     for deadline, arming, event in timers if deadline <= now)
+        for deadline, arming, event, state in due:
+            timers = self._timers.get(state)
+            if timers is None or (deadline, arming, event) not in timers:
+                continue
+            timers.remove((deadline, arming, event))
+            scope = self.runtime.scope(None, self.state)
+            self.model.trigger(event, data=None, scope=scope)

@@ -224,3 +224,59 @@ def test_expression_error_at_run_time_is_reported_not_raised(tmp_path):
     step(engine, clock, 0.1)
     assert engine.states() == {"c": "a"}
     assert any("len" in e.data["message"] for e in rec.of("error"))
+
+
+RETRY = """
+statechart: c
+initial: idle
+states:
+  idle:
+    on: {wake_word: asking}
+  asking:
+    enter: [{set: {log: "=log + 'ask@' + str(round(now, 2)) + ' '"}}]
+    after:
+      2s:
+        - {target: asking, guard: "n < 2", actions: [{increment: n}]}
+        - {target: idle, actions: [{set: {log: "=log + 'gave up@' + str(round(now, 2))"}}]}
+      5s: idle     # restarted on each re-entry too: never due while asking re-enters every 2 s
+"""
+
+
+def test_a_state_re_entering_itself_restarts_its_timeouts(tmp_path):
+    engine, rec, clock = build(tmp_path, RETRY)
+    engine.runtime.bus.publish("wake_word", Utterance(text="hey rosa"))
+    engine.run(until=8.0, stop=False)       # ticks at exact multiples of the period
+    assert engine.runtime.blackboard["log"] == "ask@0.0 ask@2.0 ask@4.0 gave up@6.0"
+    assert engine.states() == {"c": "idle"}
+
+
+def test_a_state_left_for_its_parent_restarts_and_one_not_left_keeps_its_timeouts(tmp_path):
+    chart = """
+    statechart: c
+    initial: outer
+    states:
+      outer:
+        initial: a
+        after: {3s: done}            # outer is not left by a -> b: still due 3 s after entry
+        on: {utterance: outer}       # leaves outer and enters it again: its 3 s restart
+        states:
+          a: {on: {wake_word: b}}
+          b: {}
+      done: {}
+    """
+    engine, rec, clock = build(tmp_path, chart)
+    bus = engine.runtime.bus
+    step(engine, clock, 1.0)
+    bus.publish("wake_word", Utterance(text="hey rosa"))
+    step(engine, clock, 1.5)
+    assert engine.states() == {"c": "outer.b"}
+    step(engine, clock, 0.6)                       # 3.1 s after outer was entered
+    assert engine.states() == {"c": "done"}
+
+    engine, rec, clock = build(tmp_path, chart)
+    step(engine, clock, 2.0)
+    engine.runtime.bus.publish("utterance", Utterance(text="again"))
+    step(engine, clock, 2.0)                       # 4 s after start, 2 s after re-entry
+    assert engine.states() == {"c": "outer.a"}
+    step(engine, clock, 1.1)
+    assert engine.states() == {"c": "done"}
