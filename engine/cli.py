@@ -81,7 +81,7 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
         mode = "lines"  # as fast as possible: a live view could not be read anyway
     scenario = None
     if args.scenario:
-        scenario = load_scenario(scenario_path, loaded.registry, loaded.known_events())
+        scenario = load_scenario(scenario_path, loaded.registry, loaded.known_events(), loaded.charts)
     writer = JsonlWriter(args.trace) if args.trace else None
     if writer:
         trace.listen(writer)
@@ -119,7 +119,7 @@ def _live(engine: Engine, loaded, scenario, view, duration):
     # The workstation's own sources play unless a scenario given on the command line
     # replaces them.
     sources = [] if scenario is not None else loaded.sources
-    players = [Player(load_scenario(p, loaded.registry, loaded.known_events()), engine)
+    players = [Player(load_scenario(p, loaded.registry, loaded.known_events(), loaded.charts), engine)
                for p in sources]
     checker = None
     if scenario is not None:
@@ -165,11 +165,12 @@ def check(argv: list[str], out: Console) -> int:
     ws = find_file(args.workstation, "workstations")
     loaded = load_workstation(ws, SimClock())
     for source in loaded.sources:       # the scenarios the workstation plays live
-        load_scenario(source, loaded.registry, loaded.known_events())
+        load_scenario(source, loaded.registry, loaded.known_events(), loaded.charts)
     for s in args.scenario:
         path = find_file(s, "scenarios")
         with_overrides = load_workstation(ws, SimClock(), overrides=scenario_overrides(path))
-        load_scenario(path, with_overrides.registry, with_overrides.known_events())
+        load_scenario(path, with_overrides.registry, with_overrides.known_events(),
+                      with_overrides.charts)
     out.print(f"[green]ok[/]: workstation '{loaded.name}' — {len(loaded.host.plugins)} plugins, "
               f"{len(loaded.charts)} charts, {len(loaded.trees)} trees, "
               f"{len(loaded.registry.topics)} topics"

@@ -23,6 +23,7 @@ expectation fails, printing what differed.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,6 +35,7 @@ from .loop import Engine
 from .runtime import Registry
 from .schema import Validator, suggest
 from .schemas import SCENARIO
+from .statechart import ChartSpec
 from .yamlfile import YDict, line_of, read_yaml
 
 TAIL = 2.0  # seconds run after the last step when no duration is given
@@ -79,7 +81,10 @@ def scenario_overrides(path: str | Path) -> dict:
     return overrides
 
 
-def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Scenario:
+def load_scenario(path: str | Path, registry: Registry, events: set[str],
+                  charts: Iterable[ChartSpec] | None = None) -> Scenario:
+    """Read and resolve a scenario.  ``charts``: the workstation's, to check the states its
+    expectations name (a workstation's ``Loaded.charts``); None skips that check."""
     data = read_yaml(path)
     root = Where(str(path), getattr(data, "line", 1))
     Validator(SCENARIO).validate(data, root)
@@ -96,6 +101,8 @@ def load_scenario(path: str | Path, registry: Registry, events: set[str]) -> Sce
         t = parse_duration(raw["at"], at.child("at")) if "at" in raw else None
         checks = {k: v for k, v in raw.items() if k != "at"}
         _check_expectation(checks, at, registry)
+        if charts is not None:
+            _check_states(raw, at, {c.name: c for c in charts})
         expectations.append(Expectation(t, checks, at))
     last = max([s.t for s in steps] + [e.at or 0.0 for e in expectations] + [0.0])
     duration = (parse_duration(data["duration"], root.child("duration", data.line_of("duration")))
@@ -165,6 +172,37 @@ def _check_expectation(checks: dict, at: Where, registry: Registry) -> None:
     if published and published["topic"] not in registry.topics:
         raise ConfigError(at.child("published").child("topic"),
                           f"unknown topic '{published['topic']}'")
+
+
+def _check_states(raw: YDict, at: Where, charts: dict[str, ChartSpec]) -> None:
+    """The charts and states named by ``state``, ``not_state`` and ``entered`` exist."""
+    for kind in ("state", "not_state", "entered"):
+        body = raw.get(kind)
+        if not body:
+            continue
+        kw = at.child(kind, raw.line_of(kind))
+        for name, want in body.items():
+            cw = kw.child(str(name), line_of(body, name, kw.line))
+            chart = charts.get(name)
+            if chart is None:
+                known = sorted(charts)
+                raise ConfigError(cw, f"unknown chart '{name}'{suggest(str(name), known)}; "
+                                      f"the workstation's charts: {', '.join(known) or 'none'}")
+            for i, state in enumerate(want if kind == "entered" else [want]):
+                sw = cw.child(i, line_of(want, i, cw.line)) if kind == "entered" else cw
+                if state not in chart.all_states:
+                    raise ConfigError(sw, f"chart '{name}' has no state '{state}'"
+                                          f"{_suggest_state(str(state), chart)}; a state is "
+                                          "named by its full path from the chart's top")
+
+
+def _suggest_state(state: str, chart: ChartSpec) -> str:
+    """The full path of a state given by its own name, else the closest path."""
+    leaf = state.rsplit(".", 1)[-1]
+    same = sorted(full for full, s in chart.all_states.items() if s.name == leaf)
+    if same:
+        return f" (did you mean {' or '.join(repr(f) for f in same)}?)"
+    return suggest(state, sorted(chart.all_states))
 
 
 # -- running ------------------------------------------------------------------------

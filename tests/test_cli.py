@@ -82,3 +82,36 @@ def test_schema_writes_one_json_schema_per_file_kind(tmp_path, capsys):
                      "workstation.schema.json"]
     ws = json.loads((tmp_path / "workstation.schema.json").read_text())
     assert ws["additionalProperties"] is False and "plugins" in ws["properties"]
+
+
+MISTYPED_STATE = """
+    scenario: typo
+    steps: []
+    expect:
+      - {at: 1s, state: {session: idle}}
+      - state: {session: signed_in.activ.redy}
+    """
+
+
+def test_check_refuses_a_misspelt_state_with_file_line_and_suggestion(capsys, tmp_path):
+    path = write(tmp_path, "s.yaml", MISTYPED_STATE)
+    code = main(["check", str(REPO / "workstations/ws1.yaml"), "--scenario", str(path)])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert f"{path}:5: expect[1].state.session" in err
+    assert "no state 'signed_in.activ.redy'" in err and "did you mean 'signed_in.active.ready'?" in err
+    assert "Traceback" not in err
+
+
+def test_a_scenario_run_refuses_a_misspelt_chart_or_state_before_it_starts(capsys, tmp_path):
+    path = write(tmp_path, "s.yaml", MISTYPED_STATE.replace("{session: idle}", "{sesion: idle}"))
+    code = main([str(REPO / "workstations/ws1.yaml"), "--scenario", str(path), "--view", "none"])
+    captured = capsys.readouterr()
+    assert code == 2
+    assert f"{path}:4: expect[0].state.sesion" in captured.err
+    assert "unknown chart 'sesion' (did you mean 'session'?)" in captured.err
+    assert "Hello" not in captured.out           # nothing ran
+
+    path = write(tmp_path, "s.yaml", MISTYPED_STATE.replace("signed_in.activ.redy", "ready"))
+    assert main([str(REPO / "workstations/ws1.yaml"), "--scenario", str(path), "--view", "none"]) == 2
+    assert "did you mean 'signed_in.active.ready'?" in capsys.readouterr().err
