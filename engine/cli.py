@@ -10,7 +10,10 @@
     rosa-engine schema [--output DIR]         JSON Schema of each file kind, for editors
 
 A user's mistake is reported as one message naming file and line, with exit status 2; a
-scenario whose expectations fail exits with 1.
+scenario whose expectations fail exits with 1.  A run that a plugin ends (SystemExit or
+KeyboardInterrupt in its code) exits with 3, one stopped with Ctrl-C with 130, both after
+stopping cleanly: the charts' exit actions run (the user is signed out) and every plugin's
+``rosa_stop`` (the robot stops).
 """
 
 from __future__ import annotations
@@ -23,9 +26,9 @@ from pathlib import Path
 from rich.console import Console
 
 from .clock import SimClock, WallClock
-from .errors import ConfigErrors, RosaError
+from .errors import ConfigErrors, ExitRequest, RosaError
 from .graph import draw
-from .loop import Engine
+from .loop import Engine, watchdog_budgets
 from .paths import find_file
 from .plugins import plugin_commands
 from .reload import Reloader
@@ -37,6 +40,8 @@ from .view import make_view
 from .workstation import load_workstation
 
 COMMANDS = ("check", "graph", "schema")
+EXIT_BY_PLUGIN = 3
+EXIT_INTERRUPTED = 130    # as a shell reports a program ended by SIGINT
 
 
 def _run_parser() -> argparse.ArgumentParser:
@@ -138,11 +143,8 @@ def _live(engine: Engine, loaded, scenario, view, duration):
             player(now)
 
     context = view if view is not None and hasattr(view, "__enter__") else _Null()
-    try:
-        with context:
-            engine.run(until=duration, before_tick=feed, stop=False)
-    except KeyboardInterrupt:
-        pass
+    with context:
+        engine.run(until=duration, before_tick=feed, stop=False)
     outcomes = checker.finish() if checker else []
     engine.stop()
     return outcomes
@@ -164,6 +166,7 @@ def check(argv: list[str], out: Console) -> int:
     args = p.parse_args(argv)
     ws = find_file(args.workstation, "workstations")
     loaded = load_workstation(ws, SimClock())
+    watchdog_budgets(loaded)
     for source in loaded.sources:       # the scenarios the workstation plays live
         load_scenario(source, loaded.registry, loaded.known_events(), loaded.charts)
     for s in args.scenario:
@@ -221,6 +224,12 @@ def main(argv: list[str] | None = None) -> int:
             if argv[0] in extra:
                 return int(extra[argv[0]](argv[1:]) or 0)
         return run(_run_parser().parse_args(argv), out, err)
+    except ExitRequest as exc:
+        err.print(f"[red]stopped:[/] {exc}", highlight=False)
+        return EXIT_BY_PLUGIN
+    except KeyboardInterrupt:
+        err.print("[red]interrupted[/] (Ctrl-C)", highlight=False)
+        return EXIT_INTERRUPTED
     except RosaError as exc:
         return _errors(exc, err)
     except OSError as exc:  # a trace file that cannot be written, a missing device

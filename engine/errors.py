@@ -52,3 +52,17 @@ class MessageError(RosaError, ValueError):
 
 class PluginError(RosaError):
     """A plugin could not be found, loaded or configured."""
+
+
+class ExitRequest(BaseException):
+    """Plugin code raised SystemExit or KeyboardInterrupt: the workstation ends, cleanly.
+
+    A BaseException, as the exceptions it stands for, so that no handler of plugin errors
+    takes it for a bug to isolate on its way to the loop, which stops the charts and every
+    plugin before it goes on."""
+
+    def __init__(self, plugin: str, where: str, cause: BaseException):
+        self.plugin = plugin
+        self.cause = cause
+        what = type(cause).__name__ + (f" {cause}" if str(cause) else "")
+        super().__init__(f"plugin '{plugin}' asked the workstation to end ({what} in {where})")

@@ -7,7 +7,9 @@ instance and nothing is process-global.  Implementations are marked with
 ``rosa.engine.hookimpl`` and may take any subset of a hook's keyword arguments.
 
 The engine calls each plugin's implementation on its own: a plugin that raises is reported
-in the trace, marked failed and skipped from then on, and the workstation goes on.
+in the trace, marked failed and skipped from then on, and the workstation goes on.  The
+hooks of the running loop (start, message, tick, stop, emergency stop) run within a
+watchdog budget (the workstation's ``watchdog:``); a plugin over it is marked failed too.
 """
 
 from __future__ import annotations
@@ -109,6 +111,16 @@ def rosa_tick(now: float) -> None:
 @hookspec
 def rosa_stop() -> None:
     """Close devices and stop threads; called once when the workstation stops."""
+
+
+@hookspec
+def rosa_emergency_stop(reason: str) -> None:
+    """Stop every motion now: a robot aborts its queue and halts.
+
+    Called on every plugin, failed ones too, when the workstation cannot vouch for what it
+    commanded (a plugin did not return within its watchdog budget); ``reason`` says why.
+    Return at once; the workstation goes on without the failed plugin.
+    """
 
 
 # -- command line ---------------------------------------------------------------------

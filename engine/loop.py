@@ -24,14 +24,43 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from .errors import RosaError
+from .clock import SimClock
+from .errors import ConfigError, ExitRequest, RosaError, Where
+from .expr import parse_duration
 from .plugins import PluginContext
 from .statechart import Chart, ChartSpec
 from .trees import TreeSpec
+from .watchdog import Watchdog
 from .workstation import Loaded
 
 MAX_EVENTS_PER_MESSAGE = 1000
 SETTLE_PASSES = 4   # extra bus drains at the end of a tick
+# watchdog budgets (s).  Live, a plugin's tick or message only hands work to its threads;
+# devices and models open in rosa_start.  On a simulated clock plugins do their threads'
+# work inline (speech decodes and learns voices in rosa_tick), so only a hang is caught.
+BUDGET, START_BUDGET, SIMULATED_BUDGET = 1.0, 60.0, 300.0
+
+
+def watchdog_budgets(loaded: Loaded) -> tuple[float, float]:
+    """(budget of a watched call, of rosa_start/rosa_stop) from the workstation's
+    ``watchdog:``, for its clock."""
+    data = loaded.data.get("watchdog") or {}
+    root = Where(str(loaded.file), loaded.data.line_of("watchdog"), "watchdog")
+
+    def get(key: str, default: float) -> float:
+        if key not in data:
+            return default
+        where = root.child(key, data.line_of(key))
+        seconds = parse_duration(data[key], where)
+        if seconds <= 0:
+            raise ConfigError(where, "a watchdog budget must be longer than 0 s")
+        return seconds
+
+    budget, start, simulated = (get("budget", BUDGET), get("start", START_BUDGET),
+                                get("simulated", SIMULATED_BUDGET))
+    if isinstance(loaded.runtime.clock, SimClock):
+        return simulated, simulated
+    return budget, start
 
 
 class TreeRunner:
@@ -101,6 +130,8 @@ class Engine:
         for name, result in self.host.call_each("rosa_subscriptions"):
             for topic in result or []:
                 self.runtime.bus.subscribe(topic, self.host.deliverer(name))
+        self.watchdog = Watchdog()
+        self.host.watch(self.watchdog, *watchdog_budgets(loaded))
         self.runtime.blackboard.on_change(
             lambda key, value: self.runtime.trace.emit("blackboard", key, value=value))
         self.started = False
@@ -127,26 +158,26 @@ class Engine:
         if self.started:
             return
         self.started = True
-        for name in self.host.plugins:
-            if self.host.implements(name, "rosa_start"):
-                for impl in self.host._impls("rosa_start", only=name):
-                    try:
-                        impl.function(*[{"context": PluginContext(name, self.runtime,
-                                                                  self.loaded.file.parent)}[a]
-                                        for a in impl.argnames])
-                    except Exception as exc:
-                        self.host.fail(name, "rosa_start", exc)
+        base = self.loaded.file.parent
+        self.host.call_each("rosa_start", context=lambda name: PluginContext(name, self.runtime, base))
         for chart in self.charts:
             chart.start()
         self._process_events()
 
     def stop(self) -> None:
+        """Leave every chart's states (their exit actions run: the user is signed out), then
+        stop every plugin, failed ones too: a real arm must be stopped."""
         if not self.started:
             return
-        for chart in self.charts:
-            chart.stop()
-        self.host.call_each("rosa_stop", include_failed=True)   # a real arm must be stopped
         self.started = False
+        try:
+            for chart in self.charts:
+                chart.stop()
+        finally:
+            try:
+                self.host.call_each("rosa_stop", include_failed=True)
+            finally:
+                self.watchdog.close()
 
     # -- the tick ---------------------------------------------------------------------
     def _on_message(self, topic: str, message: Any) -> None:
@@ -215,10 +246,10 @@ class Engine:
         ``until`` may be a callable, asked before each tick for the time to stop at.
         """
         end = until if callable(until) else (lambda: until)
-        self.start()
-        t0 = self.clock.now()
         k = 0
         try:
+            self.start()
+            t0 = self.clock.now()
             while max_ticks is None or k < max_ticks:
                 # tick k falls at t0 + k/rate: computed, not accumulated, so that simulated
                 # times stay exact and traces stay identical from run to run
@@ -231,6 +262,13 @@ class Engine:
                     before_tick(self.clock.now())
                 self.tick()
                 k += 1
+        except BaseException as exc:
+            # a plugin's exit request, Ctrl-C, a bug: whatever ends the run stops it cleanly
+            self.stop()
+            culprit = self.host.culprit(exc) if isinstance(exc, SystemExit) else None
+            if culprit is not None:        # raised in a plugin's action, condition or node
+                raise ExitRequest(*culprit, exc) from None
+            raise
         finally:
             if stop:
                 self.stop()

@@ -19,12 +19,17 @@ from typing import Any
 import pluggy
 
 from . import hookspecs
-from .errors import PluginError
+from .errors import ExitRequest, PluginError
 from .runtime import Runtime
 from .schema import suggest
 from .trace import Trace
+from .watchdog import Call, Outcome, Watchdog, call_inline
 
 ENTRY_POINT_GROUP = "rosa.plugins"
+# the hooks a running loop calls, through the watchdog; the first two open and close devices
+WATCHED = ("rosa_start", "rosa_stop", "rosa_tick", "rosa_message", "rosa_emergency_stop")
+SLOW = ("rosa_start", "rosa_stop")
+ENGINE_PACKAGE = __name__.rpartition(".")[0]      # rosa.engine
 
 
 def installed_plugins() -> dict[str, importlib.metadata.EntryPoint]:
@@ -106,6 +111,10 @@ class PluginHost:
         self.plugins: dict[str, Any] = {}
         self.status: dict[str, str] = {}   # name -> "ok" | "failed: ..."
         self.failed: set[str] = set()
+        # set by the engine while it runs (:meth:`watch`); until then calls run inline
+        self.watchdog: Watchdog | None = None
+        self.budget = 0.0          # seconds a watched call may take ...
+        self.slow_budget = 0.0     # ... and rosa_start or rosa_stop
 
     def add(self, name: str, plugin: Any) -> None:
         if name in self.plugins:
@@ -125,12 +134,16 @@ class PluginHost:
             raise PluginError(f"{exc}; known hooks: "
                               f"{', '.join(n for n in dir(hookspecs) if n.startswith('rosa_'))}") from None
 
-    def fail(self, name: str, where: str, exc: BaseException) -> None:
-        """Isolate a plugin whose code raised: report it once, skip it from now on."""
+    def watch(self, watchdog: Watchdog | None, budget: float = 0.0, slow_budget: float = 0.0) -> None:
+        """Run the loop's hook calls through ``watchdog`` (None: inline, unwatched)."""
+        self.watchdog, self.budget, self.slow_budget = watchdog, budget, slow_budget
+
+    def fail(self, name: str, where: str, exc: BaseException | str) -> None:
+        """Isolate a plugin whose code raised (or overran): report it once, skip it from now on."""
         if name in self.failed:
             return
         self.failed.add(name)
-        message = f"{type(exc).__name__}: {exc}"
+        message = exc if isinstance(exc, str) else f"{type(exc).__name__}: {exc}"
         self.status[name] = f"failed in {where}: {message}"
         self.trace.emit("plugin", name, status="failed", where=where, message=message)
 
@@ -142,18 +155,49 @@ class PluginHost:
                 continue
             yield impl
 
-    def call_each(self, hook: str, include_failed: bool = False, **kwargs: Any) -> list[tuple[str, Any]]:
+    def call_each(self, hook: str, include_failed: bool = False, context: Any = None,
+                  **kwargs: Any) -> list[tuple[str, Any]]:
         """Call every live plugin's implementation of ``hook`` in registration order
-        (``include_failed``: the failed ones too, as ``rosa_stop`` must)."""
-        results = []
+        (``include_failed``: the failed ones too, as ``rosa_stop`` must); ``context``:
+        a function of the plugin name giving its ``context`` argument."""
+        calls: list[Call] = []
         for impl in self._impls(hook, include_failed=include_failed):
-            try:
-                result = impl.function(*[kwargs[a] for a in impl.argnames])
-            except Exception as exc:
-                self.fail(impl.plugin_name, hook, exc)
-                continue
-            results.append((impl.plugin_name, result))
+            kw = kwargs if context is None else {**kwargs, "context": context(impl.plugin_name)}
+            calls.append((impl.plugin_name, impl.function, [kw[a] for a in impl.argnames]))
+        return self._run(hook, calls)
+
+    def _run(self, hook: str, calls: list[Call]) -> list[tuple[str, Any]]:
+        """Make the calls (through the watchdog for the loop's hooks) and deal with what
+        each did: a result, an exception (the plugin fails), an overrun (it fails and the
+        robot stops) or an exit request (raised once every call has been made)."""
+        if self.watchdog is not None and hook in WATCHED:
+            budget = self.slow_budget if hook in SLOW else self.budget
+            outcomes = self.watchdog.run(calls, budget)
+        else:
+            budget, outcomes = 0.0, [call_inline(c) for c in calls]
+        results, exit_request, overran = [], None, []
+        for o in outcomes:
+            if o.ok:
+                results.append((o.name, o.value))
+            elif o.overran:
+                self.fail(o.name, hook, f"{hook} took more than {budget:g} s")
+                overran.append(o.name)
+            elif isinstance(o.value, Exception):
+                self.fail(o.name, hook, o.value)
+            elif exit_request is None:
+                exit_request = _exit_request(o, hook)
+        if overran and hook != "rosa_emergency_stop":
+            self.emergency_stop(f"plugin '{overran[0]}' did not return from {hook} "
+                                f"within {budget:g} s")
+        if exit_request is not None:
+            raise exit_request
         return results
+
+    def emergency_stop(self, reason: str) -> None:
+        """Every plugin that moves something stops it now (the robot aborts its queue),
+        failed plugins too; the trace says why."""
+        self.trace.emit("error", "engine", message=f"emergency stop: {reason}")
+        self.call_each("rosa_emergency_stop", include_failed=True, reason=reason)
 
     def call_strict(self, name: str, hook: str, **kwargs: Any) -> list[Any]:
         """Call one plugin's hook while loading; its exception is a load error, not isolation."""
@@ -177,14 +221,42 @@ class PluginHost:
         def deliver(topic: str, message: Any) -> None:
             if name in self.failed:
                 return
-            for impl in impls:
-                kwargs = {"topic": topic, "message": message}
-                try:
-                    impl.function(*[kwargs[a] for a in impl.argnames])
-                except Exception as exc:
-                    self.fail(name, "rosa_message", exc)
+            kwargs = {"topic": topic, "message": message}
+            self._run("rosa_message", [(name, impl.function, [kwargs[a] for a in impl.argnames])
+                                       for impl in impls])
 
         return deliver
+
+    def culprit(self, exc: BaseException) -> tuple[str, str] | None:
+        """The plugin whose code raised ``exc`` outside a hook (in an action, a condition
+        or a tree node), and the function: the innermost frame of the traceback that runs
+        on one of this host's plugin objects, or in a plugin's own package."""
+        plugins = {n: p for n, p in self.plugins.items()
+                   if not type(p).__module__.startswith(ENGINE_PACKAGE)}   # not the core's
+        by_id = {id(p): n for n, p in plugins.items()}
+        packages: dict[str, str] = {}
+        for n, p in plugins.items():
+            module = type(p).__module__
+            packages.setdefault(module.rpartition(".")[0] or module, n)
+        frames = []
+        tb = exc.__traceback__
+        while tb is not None:
+            frames.append(tb.tb_frame)
+            tb = tb.tb_next
+        for frame in reversed(frames):
+            where = f"{frame.f_globals.get('__name__', '?')}.{frame.f_code.co_qualname}"
+            for value in frame.f_locals.values():
+                if id(value) in by_id and value is plugins[by_id[id(value)]]:
+                    return by_id[id(value)], where
+            module = frame.f_globals.get("__name__", "")
+            for package, n in packages.items():
+                if module == package or module.startswith(package + "."):
+                    return n, where
+        return None
+
+
+def _exit_request(outcome: Outcome, hook: str) -> ExitRequest:
+    return ExitRequest(outcome.name, hook, outcome.value)
 
 
 def plugin_commands(trace: Trace) -> dict[str, Any]:

@@ -215,6 +215,21 @@ WORKSTATION: dict[str, Any] = {
                                             "description": "played on the live clock"}},
             },
         },
+        "watchdog": {
+            "type": "object",
+            "additionalProperties": False,
+            "description": "how long the loop waits for one plugin call before it marks the "
+                           "plugin failed, stops the robot and goes on",
+            "properties": {
+                "budget": {**DURATION, "description": "rosa_tick or rosa_message on the wall "
+                                                      "clock (default 1s)"},
+                "start": {**DURATION, "description": "rosa_start or rosa_stop, which open and "
+                                                     "close devices, on the wall clock (default 60s)"},
+                "simulated": {**DURATION, "description": "any call on a simulated clock, where "
+                                                         "plugins do inline what they do on threads "
+                                                         "live (default 5min)"},
+            },
+        },
         "trace": {
             "type": "object",
             "additionalProperties": False,

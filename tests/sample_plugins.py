@@ -1,6 +1,11 @@
-"""Plugins used by the tests: a well-behaved one, one that raises, one with a config schema."""
+"""Plugins used by the tests: a well-behaved one, one that raises, one with a config schema,
+one that blocks and one that asks the workstation to end."""
 
 from __future__ import annotations
+
+import signal
+import threading
+import time
 
 import py_trees
 from py_trees.common import Status
@@ -105,3 +110,91 @@ class Misspelt:
 class BrokenInit:
     def __init__(self) -> None:
         raise OSError("no such device /dev/kinect0")
+
+
+class Sleeper:
+    """Counts its ticks and messages; blocks ``seconds`` on the wall clock in rosa_tick at
+    tick ``at_tick``, or (``in: message``) in rosa_message on the first ``say``."""
+
+    def __init__(self) -> None:
+        self.ticks = 0
+        self.messages = 0
+        self.config: dict = {}
+
+    @hookimpl
+    def rosa_config_schema(self):
+        return {"type": "object", "additionalProperties": False,
+                "properties": {"seconds": {"type": "number"}, "at_tick": {"type": "integer"},
+                               "in": {"enum": ["tick", "message"]}}}
+
+    @hookimpl
+    def rosa_configure(self, config):
+        self.config = config
+
+    @hookimpl
+    def rosa_subscriptions(self):
+        return ["say"]
+
+    @hookimpl
+    def rosa_tick(self, now):
+        self.ticks += 1
+        if self.config.get("in", "tick") == "tick" and self.ticks == self.config.get("at_tick"):
+            time.sleep(self.config.get("seconds", 0))
+
+    @hookimpl
+    def rosa_message(self, topic, message):
+        self.messages += 1
+        if self.config.get("in") == "message" and self.messages == 1:
+            time.sleep(self.config.get("seconds", 0))
+
+
+class Quitter:
+    """Asks the workstation to end when a wake word arrives: raises ``raise`` (SystemExit
+    or KeyboardInterrupt) in ``in`` (rosa_tick, rosa_message, its action ``quit`` or its
+    condition ``quit_now()``), or (``raise: ctrl_c``) sends SIGINT to the main thread, as
+    a user's Ctrl-C at the terminal would."""
+
+    def __init__(self) -> None:
+        self.config: dict = {}
+        self.woken = False
+
+    @hookimpl
+    def rosa_config_schema(self):
+        return {"type": "object", "additionalProperties": False,
+                "properties": {"raise": {"enum": ["SystemExit", "KeyboardInterrupt", "ctrl_c"]},
+                               "in": {"enum": ["tick", "message", "action", "condition"]}}}
+
+    @hookimpl
+    def rosa_configure(self, config):
+        self.config = config
+
+    def _quit(self, where: str) -> bool:
+        if self.config["in"] != where:
+            return True
+        kind = self.config["raise"]
+        if kind == "ctrl_c":
+            signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+            return True
+        raise SystemExit(7) if kind == "SystemExit" else KeyboardInterrupt()
+
+    @hookimpl
+    def rosa_subscriptions(self):
+        return ["wake_word"]
+
+    @hookimpl
+    def rosa_message(self, topic, message):
+        self.woken = True
+        self._quit("message")
+
+    @hookimpl
+    def rosa_tick(self, now):
+        if self.woken:
+            self._quit("tick")
+
+    @hookimpl
+    def rosa_actions(self):
+        return {"quit": ActionSpec(lambda ctx: self._quit("action"), {"type": "object"})}
+
+    @hookimpl
+    def rosa_conditions(self):
+        return {"quit_now": lambda: self._quit("condition")}

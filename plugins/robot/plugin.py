@@ -95,6 +95,11 @@ class RobotPlugin:
             self.backend.stop()
 
     @hookimpl
+    def rosa_emergency_stop(self) -> None:
+        if self.queue is not None:
+            self.queue.submit(RobotAction(mode="abort"), self.context.clock.now())
+
+    @hookimpl
     def rosa_subscriptions(self) -> list[str]:
         return ["robot_action"]
 
