@@ -13,6 +13,10 @@ One loop per workstation at a fixed rate (30 Hz by default).  Each tick, in orde
    messages completes within the tick.
 
 The loop reads one clock.  On a :class:`SimClock` a run is as fast as the machine allows.
+Plugin hooks run through a :class:`~rosa.engine.watchdog.Watchdog`, each within the
+workstation's ``watchdog:`` budget: one that overruns is failed, the robot is stopped, and
+the loop goes on.  Whatever ends :meth:`Engine.run` (a plugin's SystemExit, Ctrl-C, a bug)
+stops the charts and every plugin first.
 """
 
 from __future__ import annotations

@@ -23,7 +23,7 @@ from .errors import ExitRequest, PluginError
 from .runtime import Runtime
 from .schema import suggest
 from .trace import Trace
-from .watchdog import Call, Outcome, Watchdog, call_inline
+from .watchdog import Call, Watchdog, call_inline
 
 ENTRY_POINT_GROUP = "rosa.plugins"
 # the hooks a running loop calls, through the watchdog; the first two open and close devices
@@ -170,7 +170,8 @@ class PluginHost:
         """Make the calls (through the watchdog for the loop's hooks) and deal with what
         each did: a result, an exception (the plugin fails), an overrun (it fails and the
         robot stops) or an exit request (raised once every call has been made)."""
-        if self.watchdog is not None and hook in WATCHED:
+        watched = self.watchdog is not None and hook in WATCHED
+        if watched:
             budget = self.slow_budget if hook in SLOW else self.budget
             outcomes = self.watchdog.run(calls, budget)
         else:
@@ -184,8 +185,10 @@ class PluginHost:
                 overran.append(o.name)
             elif isinstance(o.value, Exception):
                 self.fail(o.name, hook, o.value)
+            elif isinstance(o.value, KeyboardInterrupt) and not watched:
+                raise o.value      # on the caller's thread it may be the user's Ctrl-C
             elif exit_request is None:
-                exit_request = _exit_request(o, hook)
+                exit_request = ExitRequest(o.name, hook, o.value)
         if overran and hook != "rosa_emergency_stop":
             self.emergency_stop(f"plugin '{overran[0]}' did not return from {hook} "
                                 f"within {budget:g} s")
@@ -254,9 +257,6 @@ class PluginHost:
                     return n, where
         return None
 
-
-def _exit_request(outcome: Outcome, hook: str) -> ExitRequest:
-    return ExitRequest(outcome.name, hook, outcome.value)
 
 
 def plugin_commands(trace: Trace) -> dict[str, Any]:
