@@ -72,6 +72,17 @@ def rosa_publishes() -> list[str]:
 
 
 @hookspec
+def rosa_call_budget(simulated: bool) -> float | None:
+    """Return the seconds one of this plugin's loop calls (``rosa_tick``, ``rosa_message``)
+    may take before the watchdog gives up on it, or None for the workstation's budget.
+
+    ``simulated``: the clock is simulated.  There a plugin may do inline what its threads
+    do live (the speech plugin decodes and learns voices in ``rosa_tick``) and so need far
+    longer; a plugin that does not say so is held to the workstation's budget on any clock.
+    """
+
+
+@hookspec
 def rosa_blackboard() -> dict[str, Any]:
     """Return session keys this plugin writes, with initial values: ``{key: value}``.
 

@@ -39,15 +39,15 @@ from .workstation import Loaded
 
 MAX_EVENTS_PER_MESSAGE = 1000
 SETTLE_PASSES = 4   # extra bus drains at the end of a tick
-# watchdog budgets (s).  Live, a plugin's tick or message only hands work to its threads;
-# devices and models open in rosa_start.  On a simulated clock plugins do their threads'
-# work inline (speech decodes and learns voices in rosa_tick), so only a hang is caught.
-BUDGET, START_BUDGET, SIMULATED_BUDGET = 1.0, 60.0, 300.0
+# watchdog budgets (s).  A plugin's tick or message only hands work to its threads; devices
+# and models open in rosa_start.  A plugin that works inline on a simulated clock says how
+# long it may take there (rosa_call_budget).
+BUDGET, START_BUDGET = 1.0, 60.0
 
 
-def watchdog_budgets(loaded: Loaded) -> tuple[float, float]:
-    """(budget of a watched call, of rosa_start/rosa_stop) from the workstation's
-    ``watchdog:``, for its clock."""
+def watchdog_budgets(loaded: Loaded) -> tuple[float, float, dict[str, float]]:
+    """(budget of a watched call, of rosa_start/rosa_stop, {plugin: its own budget}) from
+    the workstation's ``watchdog:`` and the plugins' ``rosa_call_budget``, for its clock."""
     data = loaded.data.get("watchdog") or {}
     root = Where(str(loaded.file), loaded.data.line_of("watchdog"), "watchdog")
 
@@ -60,11 +60,11 @@ def watchdog_budgets(loaded: Loaded) -> tuple[float, float]:
             raise ConfigError(where, "a watchdog budget must be longer than 0 s")
         return seconds
 
-    budget, start, simulated = (get("budget", BUDGET), get("start", START_BUDGET),
-                                get("simulated", SIMULATED_BUDGET))
-    if isinstance(loaded.runtime.clock, SimClock):
-        return simulated, simulated
-    return budget, start
+    simulated = isinstance(loaded.runtime.clock, SimClock)
+    own = {name: float(seconds) for name, seconds in
+           loaded.host.call_each("rosa_call_budget", simulated=simulated)
+           if isinstance(seconds, (int, float)) and seconds > 0}
+    return get("budget", BUDGET), get("start", START_BUDGET), own
 
 
 class TreeRunner:

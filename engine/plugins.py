@@ -116,6 +116,7 @@ class PluginHost:
         self.watchdog: Watchdog | None = None
         self.budget = 0.0          # seconds a watched call may take ...
         self.slow_budget = 0.0     # ... and rosa_start or rosa_stop
+        self.own_budgets: dict[str, float] = {}   # plugin -> its rosa_call_budget
 
     def add(self, name: str, plugin: Any) -> None:
         if name in self.plugins:
@@ -135,9 +136,12 @@ class PluginHost:
             raise PluginError(f"{exc}; known hooks: "
                               f"{', '.join(n for n in dir(hookspecs) if n.startswith('rosa_'))}") from None
 
-    def watch(self, watchdog: Watchdog | None, budget: float = 0.0, slow_budget: float = 0.0) -> None:
-        """Run the loop's hook calls through ``watchdog`` (None: inline, unwatched)."""
+    def watch(self, watchdog: Watchdog | None, budget: float = 0.0, slow_budget: float = 0.0,
+              own: dict[str, float] | None = None) -> None:
+        """Run the loop's hook calls through ``watchdog`` (None: inline, unwatched); ``own``:
+        the plugins that asked for a longer budget of their own (``rosa_call_budget``)."""
         self.watchdog, self.budget, self.slow_budget = watchdog, budget, slow_budget
+        self.own_budgets = dict(own or {})
 
     def fail(self, name: str, where: str, exc: BaseException | str) -> None:
         """Isolate a plugin whose code raised (or overran): report it once, skip it from now on."""
@@ -173,16 +177,17 @@ class PluginHost:
         robot stops) or an exit request (raised once every call has been made)."""
         watched = self.watchdog is not None and hook in WATCHED
         if watched:
-            budget = self.slow_budget if hook in SLOW else self.budget
-            outcomes = self.watchdog.run(calls, budget)
+            own, default = self.own_budgets, self.slow_budget if hook in SLOW else self.budget
+            budget_of = (lambda name: max(own.get(name, 0.0), default))
+            outcomes = self.watchdog.run(calls, budget_of)
         else:
-            budget, outcomes = 0.0, [call_inline(c) for c in calls]
+            budget_of, outcomes = (lambda name: 0.0), [call_inline(c) for c in calls]
         results, exit_request, overran = [], None, []
         for o in outcomes:
             if o.ok:
                 results.append((o.name, o.value))
             elif o.overran:
-                self.fail(o.name, hook, f"{hook} took more than {budget:g} s")
+                self.fail(o.name, hook, f"{hook} took more than {budget_of(o.name):g} s")
                 overran.append(o.name)
             elif isinstance(o.value, Exception):
                 self.fail(o.name, hook, o.value)
@@ -192,7 +197,7 @@ class PluginHost:
                 exit_request = ExitRequest(o.name, hook, o.value)
         if overran and hook != "rosa_emergency_stop":
             self.emergency_stop(f"plugin '{overran[0]}' did not return from {hook} "
-                                f"within {budget:g} s")
+                                f"within {budget_of(overran[0]):g} s")
         if exit_request is not None:
             raise exit_request
         return results

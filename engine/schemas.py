@@ -230,9 +230,6 @@ WORKSTATION: dict[str, Any] = {
                                                       "clock (default 1s)"},
                 "start": {**DURATION, "description": "rosa_start or rosa_stop, which open and "
                                                      "close devices, on the wall clock (default 60s)"},
-                "simulated": {**DURATION, "description": "any call on a simulated clock, where "
-                                                         "plugins do inline what they do on threads "
-                                                         "live (default 5min)"},
             },
         },
         "trace": {

@@ -102,9 +102,9 @@ class Watchdog:
         """End the worker thread (a later call starts a new one)."""
         _close(self._box)
 
-    def run(self, calls: Sequence[Call], budget: float) -> list[Outcome]:
-        """Run ``calls`` in order; one outcome per call.  A call over ``budget`` seconds
-        (wall time) is reported ``overran`` and the rest run on a new worker."""
+    def run(self, calls: Sequence[Call], budget: Callable[[str], float]) -> list[Outcome]:
+        """Run ``calls`` in order; one outcome per call.  A call over ``budget(plugin
+        name)`` seconds (wall time) is reported ``overran`` and the rest run on a new worker."""
         if not calls:
             return []
         worker = self._worker
@@ -117,22 +117,26 @@ class Watchdog:
             out += self._wait(self._worker, calls[len(out):], budget)
         return out
 
-    def _wait(self, worker: _Worker, calls: Sequence[Call], budget: float) -> list[Outcome]:
+    def _wait(self, worker: _Worker, calls: Sequence[Call],
+              budget: Callable[[str], float]) -> list[Outcome]:
         job = _Job(calls)
         worker.submit(job)
+        budgets = [budget(name) for name, _, _ in calls]
         try:
             while True:
                 with job.lock:
-                    left = job.started + budget - time.monotonic()
+                    n = len(job.out)
+                    left = job.started + budgets[min(n, len(calls) - 1)] - time.monotonic()
                 if job.done.acquire(timeout=max(left, 0.0)):
                     return job.out
                 with job.lock:
-                    if len(job.out) < len(calls) and time.monotonic() - job.started >= budget:
+                    n = len(job.out)
+                    if n < len(calls) and time.monotonic() - job.started >= budgets[n]:
                         job.abandoned = True
                         self._worker = None
                         return job.out + [Outcome(calls[len(job.out)][0], False, overran=True)]
         except BaseException:          # Ctrl-C while waiting: let the call finish, briefly
-            self._settle(job, min(budget, SETTLE))
+            self._settle(job, min(min(budgets), SETTLE))
             raise
 
     def _settle(self, job: _Job, seconds: float) -> None:

@@ -16,7 +16,7 @@ SCENE = REPO / "scenes/ws1_table.yaml"
 
 BLOCKING = f"""
 workstation: t
-watchdog: {{simulated: 0.2s}}
+watchdog: {{budget: 0.2s}}
 blackboard: {{n: 0}}
 plugins:
   - use: robot

@@ -92,6 +92,12 @@ class SpeechPlugin:
 
     # -- declaration --------------------------------------------------------------------
     @hookimpl
+    def rosa_call_budget(self, simulated: bool) -> float | None:
+        # On a simulated clock the pipeline decodes and learns voices inside rosa_tick, which
+        # can take tens of seconds on a slow machine; live it only hands frames to a thread.
+        return 300.0 if simulated else None
+
+    @hookimpl
     def rosa_config_schema(self) -> dict[str, Any]:
         return SCHEMA
 
