@@ -176,12 +176,15 @@ class PluginHost:
         each did: a result, an exception (the plugin fails), an overrun (it fails and the
         robot stops) or an exit request (raised once every call has been made)."""
         watched = self.watchdog is not None and hook in WATCHED
+        default = self.slow_budget if hook in SLOW else self.budget
+
+        def budget_of(name: str) -> float:
+            return max(self.own_budgets.get(name, 0.0), default)
+
         if watched:
-            own, default = self.own_budgets, self.slow_budget if hook in SLOW else self.budget
-            budget_of = (lambda name: max(own.get(name, 0.0), default))
             outcomes = self.watchdog.run(calls, budget_of)
         else:
-            budget_of, outcomes = (lambda name: 0.0), [call_inline(c) for c in calls]
+            outcomes = [call_inline(c) for c in calls]
         results, exit_request, overran = [], None, []
         for o in outcomes:
             if o.ok:
