@@ -51,6 +51,7 @@ class Grants:
     stops: dict[str, Stop | None] = field(default_factory=dict)   # actuator topic -> stop test
     allowed: dict[str, set[str]] = field(default_factory=dict)    # topic -> publisher names
     scenario_sources: dict[str, set[str]] = field(default_factory=dict)  # topic -> scenario files
+    failed: set[str] = field(default_factory=set)   # failed plugins: their grants are void
 
     def declare(self, topic: str, stop: Stop | None = None) -> None:
         self.stops[topic] = stop
@@ -81,12 +82,17 @@ class Grants:
         if topic not in self.stops or self.is_stop(topic, message):
             return True
         who = publisher_of(source)
+        if who in self.failed:       # e.g. a call the watchdog gave up on, returning late
+            return False
         if who == SCENARIO:
             return source.partition(":")[2] in self.scenario_sources.get(topic, ())
         return who in self.allowed.get(topic, ())
 
     def refusal(self, topic: str, source: str) -> str:
         """Why ``source`` may not publish on ``topic``, in one sentence."""
+        if publisher_of(source) in self.failed:
+            return (f"refused a message on actuator topic '{topic}' from {source}: the plugin "
+                    "has failed, and a failed plugin moves nothing (anyone may send a stop)")
         who = ", ".join(sorted(self.allowed.get(topic, ()))) or "nobody"
         hint = ("; a scenario that drives the robot says so with 'grants: [" + topic + "]'"
                 if publisher_of(source) == SCENARIO else "")

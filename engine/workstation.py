@@ -89,6 +89,7 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
     host = PluginHost(trace)
     runtime.on_plugin_error = host.fail
     runtime.failed_plugins = host.failed
+    bus.grants.failed = host.failed          # a failed plugin's grants are void
     bus.on_refused = lambda topic, source, reason: trace.emit("refused", source or "unknown",
                                                               topic=topic, message=reason)
 

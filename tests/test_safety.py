@@ -322,3 +322,12 @@ def test_a_scenario_may_grant_itself_only_actuator_topics(tmp_path):
     with pytest.raises(ConfigError) as info:
         load_scenario(path, loaded.registry, loaded.known_events())
     assert "s.yaml:2: grants[0]" in str(info.value) and "'say' is not an actuator topic" in str(info.value)
+
+
+def test_a_failed_plugin_moves_nothing_but_may_still_stop(tmp_path):
+    engine, rec, _ = run(scenario(tmp_path, "", duration="2s"))
+    cubes = engine.host.plugins["cubes"].context
+    engine.host.fail("cubes", "rosa_tick", "rosa_tick took more than 1 s")
+    assert cubes.publish("robot_action", RobotAction(mode="pick", position=(30, 8, 1))) is False
+    assert "the plugin has failed" in refusals(rec)[-1][2]
+    assert cubes.publish("robot_action", RobotAction(mode="abort")) is True
