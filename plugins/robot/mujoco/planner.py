@@ -39,6 +39,8 @@ MIN_SAFE = 0.14          # m, lowest safe TCP height
 OPEN = 0.04              # half-opening for approach and release (80 mm)
 FINGER_SPEED = 0.12      # m/s per finger
 SETTLE = 0.15            # s to dwell before closing / after opening
+STOP_DECELERATION = 40.0   # rad/s^2: peak joint deceleration of a stop (see Planner.stop)
+MIN_STOP = 0.02          # s: the shortest stop, even from a crawl
 
 
 class PlanError(Exception):
@@ -310,11 +312,19 @@ class Planner:
         back = Path(up.knots[::-1].copy(), 0.5)
         return [("nodding", self.follow(there, holding)), ("nodding", self.follow(back, holding))]
 
-    def stop(self, tau: float = 0.12) -> list[tuple[str, Step]]:
-        """Abort: bring the joints to rest in ``tau`` seconds (smoothly: the velocity falls as
-        ``1 - 3 s^2 + 2 s^3``), then hold there."""
+    def stop(self) -> list[tuple[str, Step]]:
+        """Abort: a category-2 stop (IEC 60204-1, what a UR5e's protective stop is): the arm
+        decelerates along the path it was on, with power kept, and then holds where it came
+        to rest.  Every joint's velocity falls by the same factor ``1 - 3 s^2 + 2 s^3``
+        (``s`` from 0 to 1 over the stop), so the TCP stays on its path and the deceleration
+        rises and falls smoothly (a held cube is not jerked out of the pads).  The stop lasts
+        as long as the fastest joint needs at :data:`STOP_DECELERATION` peak (the profile's
+        peak is 1.5 times its mean), at least :data:`MIN_STOP`: the stopping distance grows
+        with the square of the speed, as with a real arm's brakes and motors, rather than
+        taking the same time at every speed.  The gripper holds its current set point."""
         sim = self.sim
         q0, v0 = sim.q(), sim.qd()
+        tau = max(MIN_STOP, 1.5 * float(np.abs(v0).max()) / STOP_DECELERATION)
 
         def run() -> Iterator[None]:
             t0 = sim.time
