@@ -37,10 +37,16 @@ def test_abort_pre_empts_the_queue_and_stops_motion():
         q.submit(RobotAction(mode=mode, position=(10, 8, 1)), 0.0)
     q.tick(0.5)
     q.submit(RobotAction(mode="abort"), 0.5)
-    assert q.current is None and not q.pending and q.state == "ready"
+    assert q.backend.log[-1] == "abort"                        # the backend knows at once
+    assert q.current.mode == "abort" and not q.pending and q.state == "busy"   # stopping
     assert q.message == "aborted pick"
+    q.submit(RobotAction(mode="home"), 0.5)                    # waits for the stop
+    assert q.current.mode == "abort"
+    q.tick(0.6)                                                # at rest: the next one begins
+    assert q.current.mode == "home" and q.message == "aborted pick"
     q.tick(3.0)
-    assert [d for _, d in reports if d is not None] == []      # nothing completed
+    assert [d.mode for _, d in reports if d is not None] == ["abort", "home"]   # pick never done
+    assert q.state == "ready" and q.backend.log == ["pick (10.0, 8.0, 1.0)", "abort", "home"]
 
 
 def test_a_failed_action_empties_the_queue_and_reports_the_error():

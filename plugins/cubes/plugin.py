@@ -6,6 +6,11 @@ scene after every robot action already queued) and becomes ``robot_action`` mess
 action's cube on ``cube`` (paper 5.3.3: "the Robot Module would report the new position"),
 which updates the scene itself; the blackboard key ``scene`` always holds the cubes as
 ``CubeMessage``s for behaviours and the view.
+
+An abort (``robot_action`` mode ``abort``) empties the robot's queue, so nothing is planned
+any more; while the arm stops, the robot reports on ``cube`` where the cubes really are.
+CubeActions that arrive before the robot is ready again wait, and are planned then, from the
+scene as the robot found it.
 """
 
 from __future__ import annotations
@@ -29,6 +34,8 @@ class CubesPlugin:
         self.planned: CubeScene | None = None    # after the queued actions
         self.next_id = 1
         self.in_flight: set[int] = set()   # robot actions sent, not yet on the robot's way
+        self.stopping = False              # an abort was sent; the robot is not ready yet
+        self.waiting: list[CubeAction | None] = []   # to plan when it is (None: put back)
 
     @hookimpl
     def rosa_config_schema(self) -> dict:
@@ -59,7 +66,10 @@ class CubesPlugin:
     @hookimpl
     def rosa_message(self, topic: str, message: Any) -> None:
         if topic == "cube_action":
-            self.submit(message)
+            if self.stopping:
+                self.waiting.append(message)
+            else:
+                self.submit(message)
         elif topic == "cube":
             if not (message.letter and message.color and isinstance(message.position, tuple)):
                 self.context.log(f"cube update ignored: it needs letter, colour and position, got {message}")
@@ -68,10 +78,21 @@ class CubesPlugin:
             self._publish_scene()
         elif topic == "robot_action":
             self.in_flight.discard(message.action_id)   # now delivered to the robot too
+            if message.mode == "abort":
+                self.stopping = True
+                self.planned = self.scene.copy()        # the robot's queue is empty now
         elif topic == "robot_state" and isinstance(message, RobotState):
             idle = message.state != "busy" and not message.queue and message.current is None
             if idle and not self.in_flight:
                 self.planned = self.scene.copy()   # nothing pending: plan from what is real
+                if self.stopping:
+                    self.stopping = False
+                    waiting, self.waiting = self.waiting, []
+                    for action in waiting:
+                        if action is None:
+                            self._put_back(None)
+                        else:
+                            self.submit(action)
 
     def submit(self, action: CubeAction) -> bool:
         """Check ``action``; queue its robot actions or publish the refusal."""
@@ -112,6 +133,9 @@ class CubesPlugin:
                                                   description="move every cube to where it began")}
 
     def _put_back(self, ctx: Any) -> bool:
+        if self.stopping:
+            self.waiting.append(None)
+            return True
         try:
             p = put_everything_back(self.planned)
         except Refused as exc:

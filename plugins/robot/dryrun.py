@@ -1,6 +1,9 @@
 """The ``dryrun`` backend: every action is exact and takes a fixed time (default none).
 
-For fast tests of the behaviours and the queue; nothing is measured.
+For fast tests of the behaviours and the queue; nothing is measured.  An action is all or
+nothing: one that an abort cuts short has not happened, so every cube is where the finished
+actions put it, which is what the cube logic already believes; the stop itself is instant and
+reported done (with no ``cubes``) on the next step.
 """
 
 from __future__ import annotations
@@ -39,7 +42,9 @@ class DryRunBackend:
         return Progress(done=True)
 
     def abort(self, now: float) -> None:
-        self.current = None
+        self.current = RobotAction(mode="abort")
+        self.until = now
+        self.log.append("abort")
 
     def measured_cubes(self) -> None:
         return None

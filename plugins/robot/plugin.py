@@ -4,6 +4,11 @@ Config picks the backend (``dryrun``, ``mujoco`` or ``rtde``) and the scene file
 After each finished action the cube it handled is reported on ``cube`` with its new
 position, as the paper's Robot Module reports to the Scene Module; the backend is stepped on
 every tick with the workstation clock, so a simulated arm moves on simulated time.
+
+After an abort the backend says where the cubes really are (the arm may have stopped with a
+cube in the gripper, or after it let go); each cube that is not where the cube logic last
+heard is reported on ``cube`` too, and the log says so.  The abort reaches the backend while
+the ``robot_action`` message is delivered, in the tick it was published.
 """
 
 from __future__ import annotations
@@ -20,6 +25,15 @@ from .backend import HANDOVER, Progress
 from .queue import RobotQueue
 
 BACKENDS = ("dryrun", "mujoco", "rtde")
+
+
+def _where(place: tuple[float, ...]) -> str:
+    if place == IN_GRIPPER:
+        return "in the gripper"
+    if place == WITH_USER:
+        return "in the hand-over tray"
+    x, y, level = place
+    return f"at ({x:g}, {y:g})" + (f" on level {level:g}" if level > 1 else "")
 
 
 class RobotPlugin:
@@ -112,7 +126,23 @@ class RobotPlugin:
             self.context.publish("cube", done.cube)
         if progress is not None and progress.mismatch:
             self.context.log("after " + done.mode + ": " + "; ".join(progress.mismatch))
+        if progress is not None and progress.cubes:
+            self._found(progress.cubes)
         self.context.publish("robot_state", state)
+
+    def _found(self, cubes: dict) -> None:
+        """Report each cube the backend found somewhere else than expected (after a stop)."""
+        moved = []
+        for (letter, color), place in sorted(cubes.items()):
+            place = tuple(float(v) for v in place)
+            old = self.expected.get((letter, color))
+            if old is not None and tuple(float(v) for v in old) == place:
+                continue
+            self.expected[(letter, color)] = place
+            self.context.publish("cube", CubeMessage(letter=letter, color=color, position=place))
+            moved.append(f"the {color} {letter} is {_where(place)}")
+        if moved:
+            self.context.log("after the stop: " + "; ".join(moved))
 
     @hookimpl
     def rosa_actions(self) -> dict[str, Any]:

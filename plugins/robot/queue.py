@@ -3,9 +3,11 @@
 "To ensure that all commands are registered correctly, the robot changes its state to busy
 during an action.  When a robot action is finished, the robot changes its mode to Ready and
 continues to execute the RobotActions that have queued up."  ``abort`` pre-empts: the queue
-is emptied and motion stops at once.  An action that fails empties the queue too (what was
-queued after it assumed it would succeed) and leaves the state ``error`` until the next
-action arrives.
+is emptied, the backend is told at once (in the call that submits it, so in the tick the
+abort was published) and the stop becomes the current action until the backend reports the
+arm at rest, with where the cubes now are; actions submitted meanwhile wait for it.  An
+action that fails empties the queue too (what was queued after it assumed it would succeed)
+and leaves the state ``error`` until the next action arrives.
 """
 
 from __future__ import annotations
@@ -38,9 +40,11 @@ class RobotQueue:
         if action.mode == "abort":
             self.pending.clear()
             aborted = self.current
-            self.current = None
             self.backend.abort(now)
-            self.state, self.message = "ready", "aborted" + (f" {aborted.mode}" if aborted else "")
+            self.current = action
+            self.state = "busy"
+            if aborted is None or aborted.mode != "abort":
+                self.message = "aborted" + (f" {aborted.mode}" if aborted else "")
             self.report(self.snapshot(now), None, None)
             return
         if self.state == "error":
@@ -64,7 +68,8 @@ class RobotQueue:
         elif progress.done:
             done = self.current
             self.current = None
-            self.message = "; ".join(progress.mismatch)
+            self.message = "; ".join(progress.mismatch) or (self.message if done.mode == "abort"
+                                                            else "")
             self.state = "ready"
             self._next(now, quiet=True)
             self.report(self.snapshot(now), done, progress)

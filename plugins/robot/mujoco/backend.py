@@ -17,12 +17,19 @@ What each mode does (the paper's robot program, 5.2):
   a place in the hand-over tray (``HANDOVER``).
 - ``home`` / ``sleep``: joint targets (:data:`~.kinematics.HOME`, :data:`~.kinematics.SLEEP`);
   ``toggle_gripper``; ``greet``: a nod, the gripper straight up 6 cm and back in about a
-  second; ``abort``: stop now.
+  second; ``abort``: stop now (below).
 
 When an action's motion ends the backend waits for the cubes to come to rest and reports
 ``Progress(done=True)`` with ``mismatch``: every cube more than :attr:`tolerance` from where
 the actions put it (each reported once).  An action that cannot be done reports
 ``Progress(error=...)`` in one sentence and the arm holds where it is.
+
+Abort, in any phase: the arm makes a category-2 stop (:meth:`.planner.Planner.stop`) and the
+gripper holds its set point; once the cubes are at rest the backend looks again at what the
+fingers hold (the cube both pads touch, :meth:`.sim.Sim.gripped`) and reports the stop done
+with where every cube now is (``Progress.cubes``).  A cube the pads touch without squeezing it
+(a grasp stopped half-way, a release stopped before the pads let go) is held: the next action
+that carries it first closes the gripper on it.
 """
 
 from __future__ import annotations
@@ -36,7 +43,7 @@ from typing import Any
 
 import numpy as np
 from rosa.engine.messages import CubeMessage, RobotAction
-from rosa.plugins.robot.backend import HANDOVER, Progress
+from rosa.plugins.robot.backend import HANDOVER, TRAY_RADIUS, Place, Progress, place_of
 from rosa.plugins.scene.scenefile import SceneFile, load_scene_file
 
 from . import kinematics as kin
@@ -46,7 +53,7 @@ from .planner import OPEN, Key, PlanError, Planner
 from .render import Pictures
 from .sim import HALF_CUBE, Sim
 
-TRAY_RADIUS = 0.06       # m: a cube whose centre is this near HANDOVER is in the tray
+SQUEEZE = 0.01           # m: the grip's set point is this far inside the pads when it squeezes
 
 
 def open_viewer(sim: Sim) -> Any:
@@ -89,7 +96,6 @@ class MujocoBackend:
         self._expected: dict[Key, np.ndarray | str | None] = {}
         self._gen: Iterator[None] | None = None
         self._detail = "idle"
-        self._report = False
         self._error: str | None = None
         self._result: Progress | None = None
         self._epoch: float | None = None
@@ -128,7 +134,6 @@ class MujocoBackend:
             self._error = str(exc)
             sim.command(sim.q())
             return
-        self._report = True
         self._gen = self._run(steps, on_done)
 
     def step(self, now: float) -> Progress:
@@ -144,13 +149,13 @@ class MujocoBackend:
         return Progress(detail=self._detail)
 
     def abort(self, now: float) -> None:
-        """Stop at once: the joints come to rest within about 0.12 s and hold; the action is
-        dropped (:meth:`step` reports it neither done nor failed)."""
+        """Stop at once from the state at ``now``; the action is dropped (never reported done
+        or failed).  :meth:`step` reports the stop done once the arm and the cubes are at
+        rest, with ``cubes``: where each cube then is."""
         self._need()
         self._advance(now)
-        self._report, self._result = False, None
-        self._gen = self._run(self.planner.stop(), None, settle=False)
-        self._detail = "aborted"
+        self._error, self._result = None, None
+        self._gen = self._run(self.planner.stop(), self._stopped)
 
     def measured_cubes(self) -> dict[tuple[str, str], tuple[float, float, float]] | None:
         if self.sim is None:
@@ -211,26 +216,42 @@ class MujocoBackend:
             self._detail = "idle"
             self._error = str(exc)
             self.sim.command(self.sim.q())
-            self.held = self.sim.between_fingers()
+            self.held = self.sim.gripped()
             for k, e in self._expected.items():
                 if isinstance(e, str) and k != self.held:
                     self._expected[k] = None
 
-    def _run(self, steps: list, on_done: Callable[[], None] | None, settle: bool = True) -> Iterator[None]:
+    def _run(self, steps: list, on_done: Callable[[], dict | None] | None) -> Iterator[None]:
         for detail, step in steps:
             self._detail = detail
             yield from step()
-        if settle:
-            self._detail = "settling"
-            sim, t0 = self._need(), self._need().time
-            while sim.time - t0 < 0.2 or (sim.time - t0 < 1.5 and max(
-                    sim.cube_speed(k) for k in sim.cube_bodies) > 0.002):
-                yield
-        if on_done is not None:
-            on_done()
-        if self._report:
-            self._result = Progress(done=True, mismatch=self._mismatch())
-        self._detail = "idle" if self._report else "aborted"
+        self._detail = "settling"
+        sim, t0 = self._need(), self._need().time
+        while sim.time - t0 < 0.2 or (sim.time - t0 < 1.5 and max(
+                sim.cube_speed(k) for k in sim.cube_bodies) > 0.002):
+            yield
+        cubes = on_done() if on_done is not None else None
+        self._result = Progress(done=True, mismatch=self._mismatch(), cubes=cubes or {})
+        self._detail = "idle"
+
+    def _stopped(self) -> dict[Key, Place]:
+        """After a stop: what the gripper holds now and where every cube is, which is from
+        now on where each cube should be."""
+        sim = self._need()
+        self.held = sim.gripped()
+        cubes = sim.cubes()
+        for key, centre in cubes.items():
+            self._expected[key] = "gripper" if key == self.held else centre
+        return {key: place_of(self.scene.grid, tuple(centre), key == self.held)
+                for key, centre in cubes.items()}
+
+    def _secure(self) -> list:
+        """Close on the held cube first if the pads only touch it (a grasp or a release that
+        an abort stopped half-way), so it does not slip out on the way."""
+        sim = self._need()
+        if self.held is None or sim.grip_target < sim.finger() - SQUEEZE:
+            return []
+        return [("closing", self.planner.grip(0.0))]
 
     def _mismatch(self) -> list[str]:
         sim = self._need()
@@ -277,13 +298,15 @@ class MujocoBackend:
         if mode in ("pick", "take"):
             return self._plan_pick(action)
         if mode in ("place", "give"):
-            return self._plan_place(action)
+            steps, on_done = self._plan_place(action)
+            return self._secure() + steps, on_done
         if mode in ("home", "sleep"):
-            return self.planner.joints(kin.HOME if mode == "home" else kin.SLEEP, self.held), None
+            return self._secure() + self.planner.joints(kin.HOME if mode == "home" else kin.SLEEP,
+                                                        self.held), None
         if mode == "greet":
-            return self.planner.nod(self.held), None
+            return self._secure() + self.planner.nod(self.held), None
         if mode == "abort":
-            return self.planner.stop(), None
+            return self.planner.stop(), self._stopped
         if mode == "toggle_gripper":
             return self._plan_toggle()
         raise PlanError(f"the mujoco robot has no mode {mode!r}")

@@ -44,6 +44,8 @@ class Sim:
         self.cube_bodies = {key: m.body(cube_name(*key)).id for key in built.cubes}
         self.cube_dofs = {key: m.joint(cube_name(*key)).dofadr[0] for key in built.cubes}
         self.tcp_site = m.site("tcp").id
+        self.pad_geoms = (m.geom("pad_left").id, m.geom("pad_right").id)
+        self.cube_of_body = {b: key for key, b in self.cube_bodies.items()}
         self.grip_target = float(self.data.ctrl[6])
         self._acc = np.zeros(m.nv)
         self._torque = np.zeros(m.nv)
@@ -100,6 +102,18 @@ class Sim:
             if self.in_hand(key):
                 return key
         return None
+
+    def gripped(self) -> tuple[str, str] | None:
+        """The cube both finger pads touch (the one the gripper holds), if any."""
+        d, m = self.data, self.model
+        touched: dict[tuple[str, str], set[int]] = {}
+        for i in range(d.ncon):
+            g1, g2 = int(d.contact[i].geom1), int(d.contact[i].geom2)
+            for pad, other in ((g1, g2), (g2, g1)):
+                key = self.cube_of_body.get(int(m.geom_bodyid[other]))
+                if pad in self.pad_geoms and key is not None:
+                    touched.setdefault(key, set()).add(pad)
+        return next((k for k, pads in touched.items() if len(pads) == 2), None)
 
     # --- driving -------------------------------------------------------------------------
     def command(self, q: np.ndarray, qd: np.ndarray | None = None,
