@@ -112,7 +112,7 @@ class Station:
         for _ in range(round(limit / self.engine.period)):
             self.tick()
             q = self.robot.queue
-            if q.current is None and not q.pending and not self.cubes.waiting:
+            if q.current is None and not q.pending:
                 step(self.engine, self.clock, 0.5)
                 return
         pytest.fail("the robot never became idle")
@@ -228,6 +228,16 @@ def test_stop_while_releasing_then_put_everything_back(station):
     station.idle()
     assert station.refusals() == []                    # not "I am holding the black R..."
     assert station.agree() == initial
+
+
+def test_stop_as_the_release_begins_then_give_it(station):
+    stop_in(station, "place", "releasing", ticks=2)             # the pads still hold it
+    scene = station.agree()
+    assert scene[R] == IN_GRIPPER and station.gripper() == R
+    station.move({"position": list(IN_GRIPPER)}, WITH_USER)
+    station.idle()
+    assert station.refusals() == []
+    assert station.agree()[R] == WITH_USER and station.in_tray(R)
 
 
 def test_stop_while_retreating_then_put_everything_back(station):
