@@ -20,6 +20,14 @@ Figures (the backend driven as the workstation loop drives it: ``begin``, then `
    points and turned up to 4 degrees, and the arm's speed, drawn from a seed per run.
 3. IK success over every grid point of the table (41 x 25): a top-down grasp at level 1 and at
    level 3 (fingers along y or along x), with the analytic IK of the backend.
+4. Stopping distance and time of an abort, per phase of a pick-place (black R from (22, 8, 1)
+   to (20, 18, 1)) that moves the arm: approach, lift, carry, lower, retreat.  In each phase
+   the abort comes at the tick of the TCP's top speed in that phase (found by a first run;
+   the simulation is deterministic), as the workstation loop gives it: right after the step
+   of the tick that hears "stop".  Measured at the physics' 2 ms steps: how far the TCP goes
+   from there until it moves slower than 10 mm/s, how long that takes, and the largest joint
+   torque meanwhile as a share of the UR5e's limits.  At speed 0.5, and at 1.0 unless
+   ``--quick``.  (Grasp and release stop nothing but the fingers.)
 
 It also saves ``docs/table.png`` (the initial table) and ``docs/pyramid.png`` (the finished
 pyramid), both from the overview camera at 800 x 600, unless ``--no-pictures``.  The exit
@@ -49,6 +57,11 @@ SCENE = ROOT / "scenes" / "ws1_table.yaml"
 DOCS = ROOT / "docs"
 TICK = 1 / 30
 TARGET_SPEED = 5.0           # simulated seconds per wall second
+STOP_TICKS = 2               # ticks to rest after the stop's tick, at speed 0.5
+STOP_PHASES = {"approach": ("pick", "moving above the cube"), "lift": ("pick", "lifting"),
+               "carry": ("place", "moving above the place"), "lower": ("place", "descending"),
+               "retreat": ("place", "retreating")}
+REST = 0.010                 # m/s: the TCP is at rest below this
 PYRAMID = [((10, 8, 1), (16, 20, 1), ("A", "black")), ((14, 8, 1), (18, 20, 1), ("B", "black")),
            ((18, 8, 1), (20, 20, 1), ("C", "black")), ((14, 14, 1), (17, 20, 2), ("E", "white")),
            ((18, 14, 1), (19, 20, 2), ("M", "white")), ((30, 8, 1), (18, 20, 3), ("T", "black"))]
@@ -60,10 +73,10 @@ class Station:
     ``jitter`` (a seed): the cubes start up to 1.5 mm off their grid points and turned up to
     4 degrees, and the arm runs at a speed drawn from 0.3-1.0, all drawn from that seed."""
 
-    def __init__(self, jitter: int | None = None) -> None:
+    def __init__(self, jitter: int | None = None, speed: float = 0.5) -> None:
         from rosa.plugins.robot.mujoco.backend import MujocoBackend
         from rosa.plugins.scene.scenefile import load_scene_file
-        scene, speed = load_scene_file(SCENE), 0.5
+        scene = load_scene_file(SCENE)
         rng = np.random.default_rng(jitter)
         if jitter is not None:
             cubes = tuple(dataclasses.replace(c, position=(c.position[0] + rng.uniform(-0.06, 0.06),
@@ -108,6 +121,45 @@ class Station:
             self.t += TICK
             self.backend.step(self.t)
 
+    def phases(self, mode: str, position: tuple[int, int, int] | None,
+               until: int | None = None) -> list[tuple[str, float]]:
+        """Run an action tick by tick (up to tick ``until``): each tick's phase and TCP speed."""
+        from rosa.engine.messages import RobotAction
+        self.backend.begin(RobotAction(mode=mode, position=position), self.t)
+        out, last = [], self.backend.sim.tcp()[0]
+        while until is None or len(out) < until:
+            self.t += TICK
+            p = self.backend.step(self.t)
+            tcp = self.backend.sim.tcp()[0]
+            out.append((p.detail, float(np.linalg.norm(tcp - last)) / TICK))
+            last = tcp
+            if p.done or p.error:
+                break
+        return out
+
+    def stop(self) -> dict:
+        """Abort now; how far (m) and how long (s) the TCP moves until at rest, peak torque."""
+        from rosa.plugins.robot.mujoco.model import TORQUE
+        sim = self.backend.sim
+        start = last = sim.tcp()[0]
+        self.backend.abort(self.t)
+        t0, rest, torque = self.t, None, 0.0
+        for i in range(1, 500):
+            self.backend.step(t0 + i * sim.dt)
+            tcp = sim.tcp()[0]
+            moving = float(np.linalg.norm(tcp - last)) / sim.dt > REST
+            last = tcp
+            force = sim.data.actuator_force[:6] + sim.data.qfrc_applied[sim.arm_qvel]
+            torque = max(torque, float(np.max(np.abs(force) / np.asarray(TORQUE))))
+            if moving:
+                rest = None
+            elif rest is None:
+                rest = (i, tcp)
+        self.t = t0 + 500 * sim.dt
+        i, at = rest if rest is not None else (500, last)
+        return {"mm": float(np.linalg.norm(at - start)) * 1000, "ms": i * sim.dt * 1000,
+                "torque": torque, "held": self.backend.held}
+
 
 def bench_speed(runs: int) -> dict:
     ratios = []
@@ -148,6 +200,24 @@ def bench_pyramid(runs: int, pictures: bool) -> dict:
             sim = s.t
     return {"walls": walls, "good": good, "runs": runs, "worst": worst, "sim": sim,
             "problems": problems, "speeds": speeds}
+
+
+def bench_stop(speeds: tuple[float, ...]) -> dict:
+    source, target = (22, 8, 1), (20, 18, 1)
+    out: dict = {}
+    for speed in speeds:
+        for name, (mode, detail) in STOP_PHASES.items():
+            s = Station(speed=speed)
+            if mode == "place" and not s.run("pick", source):
+                raise RuntimeError("; ".join(s.problems))
+            ticks = s.phases(mode, source if mode == "pick" else target)
+            top = max((i for i, (d, _) in enumerate(ticks) if d == detail), key=lambda i: ticks[i][1])
+            s = Station(speed=speed)
+            if mode == "place":
+                s.run("pick", source)
+            s.phases(mode, source if mode == "pick" else target, until=top + 1)
+            out[(speed, name)] = {"v": ticks[top][1] * 1000, **s.stop()}
+    return out
 
 
 def bench_ik() -> dict:
@@ -193,6 +263,16 @@ def rows(r: dict) -> list[tuple[str, str, str, str]]:
         k = ik[level]
         out.append((f"3  IK, top-down grasp at level {level}, all {k['n']} grid points",
                     f"{100 * k['ok'] / k['n']:.1f} % ({k['ok']} / {k['n']})", "-", "info"))
+    for speed in sorted({sp for sp, _ in r["stop"]}):
+        stops = {n: v for (sp, n), v in r["stop"].items() if sp == speed}
+        worst = max(v["ms"] for v in stops.values())
+        out.append((f"4  abort at top speed, speed {speed:g}: TCP travel (mm) per phase",
+                    ", ".join(f"{n} {v['mm']:.1f} ({v['v']:.0f} mm/s)" for n, v in stops.items()),
+                    "-", "info"))
+        out.append((f"4' abort, speed {speed:g}: time to rest (ms) per phase",
+                    ", ".join(f"{n} {v['ms']:.0f}" for n, v in stops.items()),
+                    f"<= {STOP_TICKS} ticks ({STOP_TICKS * TICK * 1000:.0f} ms)" if speed == 0.5 else "-",
+                    verdict(worst <= STOP_TICKS * TICK * 1000) if speed == 0.5 else "info"))
     return out
 
 
@@ -211,6 +291,12 @@ def notes(r: dict) -> list[str]:
            f"{', '.join(f'{w * 1000:.1f}' for w in py['worst'])} mm",
            f"pick-place runs: {', '.join(f'{x:.1f}x' for x in r['speed']['all'])}; "
            f"run took {r['elapsed']:.1f} s"]
+    torque = max(v["torque"] for v in r["stop"].values())
+    held = sorted({n for (_, n), v in r["stop"].items() if v["held"] is not None},
+                  key=list(STOP_PHASES).index)
+    out.append(f"stops: the largest joint torque during a stop is {torque * 100:.0f} % of the "
+               f"UR5e's limit; the gripper still holds the cube after the stop in "
+               f"{', '.join(held) or 'no phase'}")
     if py["problems"]:
         out.append("pyramid problems: " + "; ".join(py["problems"][:5]))
     return out
@@ -246,6 +332,8 @@ def main(argv: list[str] | None = None) -> int:
         r["pyramid"] = bench_pyramid(1 if args.quick else args.runs, not args.no_pictures)
         progress("3. IK over the grid ...")
         r["ik"] = bench_ik()
+        progress("4. stopping distance ...")
+        r["stop"] = bench_stop((0.5,) if args.quick else (0.5, 1.0))
     except RuntimeError as exc:
         print(f"robot_sim: cannot measure: {exc}", file=sys.stderr)
         return 1

@@ -227,5 +227,6 @@ def test_benchmark_script_runs_and_prints_its_figures():
     result = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "robot_sim.py"), "--quick",
                              "--no-pictures"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
-    for figure in ("pick-place, simulated s per wall s", "pyramid (task 3)", "IK, top-down grasp"):
+    for figure in ("pick-place, simulated s per wall s", "pyramid (task 3)", "IK, top-down grasp",
+                   "abort at top speed"):
         assert figure in result.stdout, result.stdout
