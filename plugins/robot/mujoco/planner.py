@@ -333,6 +333,7 @@ class Planner:
                 sim.command(q0 + v0 * tau * (s - s ** 3 + s ** 4 / 2), v0 * (1 - 3 * s * s + 2 * s ** 3),
                             v0 * (6 * s * s - 6 * s) / tau)
                 if s >= 1.0:
+                    sim.command(sim.q())          # hold where it came to rest, not creep back
                     return
                 yield
         sim.grip(sim.grip_target)
