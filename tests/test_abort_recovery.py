@@ -318,3 +318,23 @@ def test_dryrun_abort_leaves_the_cubes_where_the_finished_actions_put_them(tmp_p
     station.idle()
     assert station.logic()[R] == WITH_USER and station.refusals() == []
     assert station.robot.backend.log[-1] == "give"
+
+
+def test_without_a_robot_a_stop_holds_no_command_back(tmp_path):
+    write(tmp_path, "operator.yaml", CHART)
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: no_robot
+        plugins:
+          - use: cubes
+            config: {{scene: {SCENE}}}
+        charts: [operator.yaml]
+        """)
+    engine, rec, clock = engine_for(ws)
+    bus = engine.runtime.bus
+    bus.publish("intent", Intent(name="stop", text="stop"))
+    step(engine, clock, 0.1)
+    bus.publish("intent", Intent(name="move", text="move", entities={
+        "source": {"letter": "R", "color": "black"}, "destination": {"position": list(TARGET)}}))
+    step(engine, clock, 0.1)
+    assert [e.data["message"].text for e in rec.of("message", "cube_plan")] == \
+        ["pick-place the black R at (20, 18)"]

@@ -34,6 +34,7 @@ class CubesPlugin:
         self.planned: CubeScene | None = None    # after the queued actions
         self.next_id = 1
         self.in_flight: set[int] = set()   # robot actions sent, not yet on the robot's way
+        self.robot = False                 # a robot reports its state on this workstation
         self.stopping = False              # an abort was sent; the robot is not ready yet
         self.waiting: list[CubeAction | None] = []   # to plan when it is (None: put back)
 
@@ -79,9 +80,10 @@ class CubesPlugin:
         elif topic == "robot_action":
             self.in_flight.discard(message.action_id)   # now delivered to the robot too
             if message.mode == "abort":
-                self.stopping = True
+                self.stopping = self.robot              # no robot: nothing to wait for
                 self.planned = self.scene.copy()        # the robot's queue is empty now
         elif topic == "robot_state" and isinstance(message, RobotState):
+            self.robot = True
             idle = message.state != "busy" and not message.queue and message.current is None
             if idle and not self.in_flight:
                 self.planned = self.scene.copy()   # nothing pending: plan from what is real
