@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    .venv/bin/python benchmarks/robot_sim.py               # about 20 s on 2 cores
+    .venv/bin/python benchmarks/robot_sim.py               # a minute or two on 2 cores
     .venv/bin/python benchmarks/robot_sim.py --quick       # one pyramid, a few seconds
     .venv/bin/python benchmarks/robot_sim.py --markdown    # the table for benchmarks/RESULTS.md
 

@@ -313,15 +313,17 @@ class Planner:
         return [("nodding", self.follow(there, holding)), ("nodding", self.follow(back, holding))]
 
     def stop(self) -> list[tuple[str, Step]]:
-        """Abort: a category-2 stop (IEC 60204-1, what a UR5e's protective stop is): the arm
-        decelerates along the path it was on, with power kept, and then holds where it came
-        to rest.  Every joint's velocity falls by the same factor ``1 - 3 s^2 + 2 s^3``
-        (``s`` from 0 to 1 over the stop), so the TCP stays on its path and the deceleration
-        rises and falls smoothly (a held cube is not jerked out of the pads).  The stop lasts
-        as long as the fastest joint needs at :data:`STOP_DECELERATION` peak (the profile's
-        peak is 1.5 times its mean), at least :data:`MIN_STOP`: the stopping distance grows
-        with the square of the speed, as with a real arm's brakes and motors, rather than
-        taking the same time at every speed.  The gripper holds its current set point."""
+        """Abort: a category-2 stop (IEC 60204-1: a controlled stop with the motors powered,
+        the kind a cobot such as the UR5e makes on a protective stop): the arm decelerates
+        along the path it was on, then holds where it came to rest.  Every joint's velocity
+        falls by the same factor ``1 - 3 s^2 + 2 s^3`` (``s`` from 0 to 1 over the stop), so
+        the TCP stays on its path and the deceleration rises and falls smoothly (a held cube
+        is not jerked out of the pads).  The stop lasts as long as the fastest joint needs at
+        :data:`STOP_DECELERATION` peak (the profile's peak is 1.5 times its mean), at least
+        :data:`MIN_STOP`; so the stopping distance grows with the square of the speed, as a
+        real arm's does at its deceleration limit, instead of every stop taking the same
+        time.  The joint torques this takes stay within the UR5e's (benchmarks/robot_sim.py
+        reports the peak).  The gripper holds its current set point."""
         sim = self.sim
         q0, v0 = sim.q(), sim.qd()
         tau = max(MIN_STOP, 1.5 * float(np.abs(v0).max()) / STOP_DECELERATION)
