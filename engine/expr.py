@@ -39,21 +39,26 @@ error, write ``a < b and b < c``)::
 - ``+ - * / %`` and unary ``-`` give ``null`` when an operand is ``null``.
 - Functions: ``len abs min max round int float str bool any all lower upper`` (``lower``
   and ``upper`` give ``null`` for ``null``), plus those registered by plugins.
+- Bounds (:mod:`.limits`): an expression has at most ``MAX_EXPR_LENGTH`` characters and
+  ``MAX_EXPR_DEPTH`` levels of brackets, calls, ``not`` and ``-``; ``*`` and ``+`` refuse to
+  build a string or list of over ``MAX_EXPR_ITEMS`` items or an integer of over
+  ``MAX_INT_BITS`` bits, ``%`` is for numbers only (not string formatting) and ``round``
+  takes at most ``MAX_ROUND_DIGITS`` digits.  Over a bound with constants alone
+  (``'x' * 100000000``) is a load error; with values from the scope, an evaluation error.
 """
 
 from __future__ import annotations
 
 import math
-import operator
 import re
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import Any, NamedTuple, NoReturn
 
+from . import exprfns as fns
 from .errors import ConfigError, RosaError, Where
-
-Scope = Mapping[str, Any]
-Fn = Callable[[Scope], Any]
+from .exprfns import Fn, Scope
+from .limits import MAX_EXPR_DEPTH, MAX_EXPR_LENGTH
 
 __all__ = ["BUILTINS", "Expr", "ExprError", "compile_expr", "parse_duration"]
 
@@ -67,14 +72,10 @@ class ExprError(RosaError):
         super().__init__(f"{where}: {message}" if where is not None else message)
 
 
-def _or_null(func: Callable[[Any], Any]) -> Callable[[Any], Any]:
-    return lambda value: None if value is None else func(value)
-
-
 BUILTINS: Mapping[str, Callable[..., Any]] = MappingProxyType({
-    "len": len, "abs": abs, "min": min, "max": max, "round": round, "int": int,
+    "len": len, "abs": abs, "min": min, "max": max, "round": fns.bounded_round, "int": int,
     "float": float, "str": str, "bool": bool, "any": any, "all": all,
-    "lower": _or_null(str.lower), "upper": _or_null(str.upper),
+    "lower": fns.or_null(str.lower), "upper": fns.or_null(str.upper),
 })
 
 _UNITS = {"ms": 0.001, "s": 1.0, "min": 60.0}
@@ -93,10 +94,6 @@ _HINTS = {"=": "'=='", "&": "'and'", "|": "'or'", "!": "'not' or '!='"}
 _CONSTANTS = {"true": True, "True": True, "false": False, "False": False,
               "null": None, "None": None}
 _KEYWORDS = frozenset({"and", "or", "not", "in"})
-_COMPARE = {"==": operator.eq, "!=": operator.ne, "<": operator.lt, "<=": operator.le,
-            ">": operator.gt, ">=": operator.ge}
-_ARITH = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
-          "%": operator.mod}
 _SUM, _PRODUCT = frozenset("+-"), frozenset("*/%")
 
 
@@ -110,6 +107,11 @@ class _Tok(NamedTuple):
         if self.kind == "end":
             return "end of expression"
         return self.raw if self.kind == "str" else f"'{self.raw}'"
+
+
+def _shown(text: str) -> str:
+    """The expression as quoted in a message; a long one is cut."""
+    return text if len(text) <= 100 else f"{text[:97]}..."
 
 
 def _describe(exc: BaseException) -> str:
@@ -134,7 +136,8 @@ class Expr:
         except ExprError:
             raise
         except Exception as exc:
-            raise ExprError(f"in expression '{self.text}': {_describe(exc)}", self.where) from exc
+            raise ExprError(f"in expression '{_shown(self.text)}': {_describe(exc)}",
+                            self.where) from exc
 
     def __repr__(self) -> str:
         return f"Expr({self.text!r})"
@@ -149,6 +152,9 @@ def compile_expr(text: str, where: Where | None = None,
     """
     if not isinstance(text, str):
         raise ConfigError(where or Where(), f"expected an expression as text, got {text!r}")
+    if len(text) > MAX_EXPR_LENGTH:
+        raise ConfigError(where or Where(), f"an expression of {len(text)} characters is over "
+                                            f"the limit of {MAX_EXPR_LENGTH}")
     table = {**BUILTINS, **functions} if functions else BUILTINS
     parser = _Parser(text, where, table)
     fn = parser.parse()
@@ -167,42 +173,6 @@ def parse_duration(value: object, where: Where | None = None) -> float:
     raise ConfigError(where or Where(), f"expected a duration such as 2.5s or 300ms, got {value!r}")
 
 
-# --- closures that the parser composes; each takes the scope and returns a value ---------
-
-
-def _const(value: Any) -> Fn:
-    return lambda s: value
-
-
-def _name(name: str) -> Fn:
-    return lambda s: s.get(name)
-
-
-def _attribute(inner: Fn, name: str) -> Fn:
-    def fn(s: Scope) -> Any:
-        obj = inner(s)
-        if obj is None:
-            return None
-        if isinstance(obj, (dict, Mapping)):  # dict first: a quick check for the usual case
-            return obj.get(name)
-        return getattr(obj, name, None)
-    return fn
-
-
-def _index(inner: Fn, key: Fn) -> Fn:
-    def fn(s: Scope) -> Any:
-        obj, k = inner(s), key(s)
-        if obj is None or k is None:
-            return None
-        if isinstance(obj, (dict, Mapping)):
-            return obj.get(k)
-        try:
-            return obj[k]
-        except (IndexError, KeyError):
-            return None
-    return fn
-
-
 def _call(name: str, func: Callable[..., Any], args: list[Fn], prefix: str,
           where: Where | None) -> Fn:
     def fn(s: Scope) -> Any:
@@ -214,43 +184,6 @@ def _call(name: str, func: Callable[..., Any], args: list[Fn], prefix: str,
     return fn
 
 
-def _unary(op: str, inner: Fn) -> Fn:
-    if op == "not":
-        return lambda s: not inner(s)
-    def negate(s: Scope) -> Any:
-        v = inner(s)
-        return None if v is None else -v
-    return negate
-
-
-def _binary(op: str, left: Fn, right: Fn) -> Fn:
-    """The closure for ``left op right``, with the null rules of the module docstring."""
-    if op == "or":
-        return lambda s: left(s) or right(s)
-    if op == "and":
-        return lambda s: left(s) and right(s)
-    if op in ("in", "not in"):
-        negated = op == "not in"
-        def member(s: Scope) -> bool:
-            item, box = left(s), right(s)
-            return negated if box is None else (item in box) is not negated
-        return member
-    if op in ("==", "!="):
-        eq = _COMPARE[op]
-        return lambda s: eq(left(s), right(s))
-    if op in _COMPARE:
-        order = _COMPARE[op]
-        def ordered(s: Scope) -> Any:
-            a, b = left(s), right(s)
-            return a is not None and b is not None and order(a, b)
-        return ordered
-    arith = _ARITH[op]
-    def arithmetic(s: Scope) -> Any:
-        a, b = left(s), right(s)
-        return None if a is None or b is None else arith(a, b)
-    return arithmetic
-
-
 # --- tokenizer and recursive-descent parser -----------------------------------------------
 
 
@@ -259,10 +192,11 @@ class _Parser:
 
     def __init__(self, text: str, where: Where | None, functions: Mapping[str, Callable]):
         self.text, self.where, self.functions = text, where, functions
-        self.prefix = f"in expression '{text}': "
+        self.prefix = f"in expression '{_shown(text)}': "
         self.names: set[str] = set()
         self.tokens = self.tokenize()
         self.pos = 0
+        self.depth = 0
 
     def fail(self, expected: str, col: int, found: str) -> NoReturn:
         raise ConfigError(self.where or Where(),
@@ -277,6 +211,9 @@ class _Parser:
             if text[i].isspace():
                 i += 1
                 continue
+            if text.startswith("**", i):
+                raise ConfigError(self.where or Where(), f"{self.prefix}there is no power "
+                                  f"operator '**' (column {i + 1}); write x * x")
             m = _TOKEN.match(text, i)
             if m is None:
                 if text[i] in "'\"":
@@ -325,26 +262,52 @@ class _Parser:
             self.fail_at("an operator or end of expression", self.peek())
         return fn
 
+    def descend(self) -> None:
+        """One level deeper (brackets, a call, ``not``, ``-``): refused past the bound."""
+        self.depth += 1
+        if self.depth > MAX_EXPR_DEPTH:
+            raise ConfigError(self.where or Where(),
+                              f"{self.prefix}nested more than {MAX_EXPR_DEPTH} levels deep "
+                              f"at column {self.peek().col + 1}")
+
+    def checked(self, fn: Fn, operands: list[Fn]) -> Fn:
+        """``fn``, evaluated once now if its operands are constants, so that a result over
+        a bound (``'x' * 100000000``) is a load error rather than a failure on every tick."""
+        if all(map(fns.constant, operands)):
+            fn.constant = True  # type: ignore[attr-defined]
+            try:
+                fn({})
+            except fns.TooLarge as exc:
+                raise ConfigError(self.where or Where(), f"{self.prefix}{exc}") from None
+            except Exception:  # noqa: S110 - 1 / 0 stays an evaluation error, as it always was
+                pass
+        return fn
+
     def or_(self) -> Fn:
-        left = self.and_()
+        self.descend()
+        operands = [self.and_()]
         while self.accept("name", "or"):
-            left = _binary("or", left, self.and_())
-        return left
+            operands.append(self.and_())
+        self.depth -= 1
+        return operands[0] if len(operands) == 1 else fns.either(operands)
 
     def and_(self) -> Fn:
-        left = self.not_()
+        operands = [self.not_()]
         while self.accept("name", "and"):
-            left = _binary("and", left, self.not_())
-        return left
+            operands.append(self.not_())
+        return operands[0] if len(operands) == 1 else fns.both(operands)
 
     def not_(self) -> Fn:
         if self.accept("name", "not"):
-            return _unary("not", self.not_())
+            self.descend()
+            fn = fns.unary("not", self.not_())
+            self.depth -= 1
+            return fn
         return self.comparison()
 
     def comparison_op(self) -> str | None:
         tok, after = self.peek(), self.tokens[min(self.pos + 1, len(self.tokens) - 1)]
-        if tok.kind == "op" and tok.value in _COMPARE or tok[:2] == ("name", "in"):
+        if tok.kind == "op" and tok.value in fns.COMPARE or tok[:2] == ("name", "in"):
             self.pos += 1
             return tok.value
         if tok[:2] == ("name", "not") and after[:2] == ("name", "in"):
@@ -361,36 +324,41 @@ class _Parser:
         tok = self.peek()
         if self.comparison_op() is not None:
             self.fail_at("'and' or 'or' (comparisons cannot be chained)", tok)
-        return _binary(op, left, right)
+        return fns.comparison(op, left, right)
 
     def product(self) -> Fn:
         return self.arith(_PRODUCT, self.unary)
 
     def arith(self, ops: frozenset[str], operand: Callable[[], Fn]) -> Fn:
-        left = operand()
+        first, rest = operand(), []
         while (tok := self.peek()).kind == "op" and tok.value in ops:
             self.pos += 1
-            left = _binary(tok.value, left, operand())
-        return left
+            rest.append((tok.value, operand()))
+        if not rest:
+            return first
+        return self.checked(fns.arith_chain(first, rest), [first, *(f for _, f in rest)])
 
     def unary(self) -> Fn:
         if self.accept("op", "-"):
-            return _unary("-", self.unary())
+            self.descend()
+            inner = self.unary()
+            self.depth -= 1
+            return self.checked(fns.unary("-", inner), [inner])
         fn = self.atom()
-        while True:  # postfix: attribute and index
+        steps: list[tuple[str | None, Fn | None]] = []
+        while True:  # fns.postfix: attribute and index
             if self.accept("op", "."):
                 tok = self.take()
                 if tok.kind != "name":
                     self.fail_at("an attribute name", tok)
                 if tok.value.startswith("_"):
                     self.fail_at("a public attribute name (not starting with '_')", tok)
-                fn = _attribute(fn, tok.value)
+                steps.append((tok.value, None))
             elif self.accept("op", "["):
-                key = self.or_()
+                steps.append((None, self.or_()))
                 self.expect("]")
-                fn = _index(fn, key)
             else:
-                return fn
+                return fns.postfix(fn, steps) if steps else fn
 
     def items(self, close: str) -> list[Fn]:
         """Comma-separated expressions up to ``close``; a trailing comma is allowed."""
@@ -405,13 +373,13 @@ class _Parser:
     def atom(self) -> Fn:
         tok = self.take()
         if tok.kind in ("num", "str"):
-            return _const(tok.value)
+            return fns.const(tok.value)
         if tok.kind == "name" and tok.value not in _KEYWORDS:
             if tok.value in _CONSTANTS:
-                return _const(_CONSTANTS[tok.value])
+                return fns.const(_CONSTANTS[tok.value])
             if not self.accept("op", "("):
                 self.names.add(tok.value)
-                return _name(tok.value)
+                return fns.name_of(tok.value)
             func = self.functions.get(tok.value)
             if func is None:
                 self.fail_at(f"a function ({', '.join(sorted(self.functions))})", tok)
@@ -421,6 +389,5 @@ class _Parser:
             self.expect(")")
             return fn
         if tok[:2] == ("op", "["):
-            items = self.items("]")
-            return lambda s: [f(s) for f in items]
+            return fns.list_of(self.items("]"))
         self.fail_at("a value", tok)

@@ -5,6 +5,9 @@ description: >
   WS2 writing the shared store); the face module now knows her, she is signed in and, on
   this first visit, RoSA runs the tutorial: one voice command and one pointing selection.
   Her progress is stored, and the session ends in ready.
+# The registration step stands in for WS2 writing the shared store: WS1 runs no
+# registration flow, so the scenario grants itself the topic.
+grants: [registration]
 plugins:
   users: {path: ":memory:", seed: [{name: Alice, tutorial: done}]}
 duration: 50s
@@ -22,7 +25,7 @@ steps:
   - {at: 21s, topic: intent, message: {name: pick_give, text: "give me the black t", confidence: 0.9,
        entities: {source: {letter: T, color: black}, destination: {position: [0, 0, 99]}}}}
   # tutorial, step 2: pointing at a cube
-  - {at: 26s, topic: selection, message: {cell: [22, 8]}}
+  - {at: 26s, topic: selection, message: {cell: [22, 8], body_id: 3}}
 expect:
   - {at: 6s, state: {session: unknown_person}}
   - published: {topic: say, match: {text: "Please register at workstation 2"}}

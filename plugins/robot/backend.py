@@ -78,8 +78,9 @@ class Backend(Protocol):
         The action is dropped; :meth:`step` reports the stop itself done once the arm is at
         rest, with ``cubes`` where the backend can see them."""
 
-    def measured_cubes(self) -> dict[tuple[str, str], tuple[float, float, float]] | None:
-        """Centres of the cubes the backend can see, by (letter, colour), table metres.
+    def measured_cubes(self) -> dict[int, tuple[float, float, float]] | None:
+        """Centres of the cubes the backend can see, by cube id (``CubeMessage.id``, the
+        cube's number in the scene file), table metres.
 
         None where the backend cannot measure (a real arm without cube detection).
         """

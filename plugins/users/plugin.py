@@ -163,7 +163,7 @@ class UsersPlugin:
         if self.private:
             self._tmp = tempfile.TemporaryDirectory(prefix="rosa-users-")
             self.path = Path(self._tmp.name) / "users.sqlite"
-        self.store = UserStore(self.path)
+        self.store = UserStore(self.path, log=context.log)
         now = context.clock.now()
         for person in self.seed:
             if self.store.find_name(person["name"]) is None:
@@ -174,6 +174,12 @@ class UsersPlugin:
     @hookimpl
     def rosa_topics(self) -> dict[str, type]:
         return {"registration": Registration, "form": FormInput}
+
+    @hookimpl
+    def rosa_actuator_topics(self) -> dict[str, Any]:
+        # a registration creates a user who may then command the robot: only a workstation
+        # that runs a registration flow grants it (WS1 does not)
+        return {"registration": None}
 
     @hookimpl
     def rosa_subscriptions(self) -> list[str]:
