@@ -6,7 +6,8 @@ what the session's chart publishes ("stop" -> ``robot_action`` abort, a command 
 phase of the pick or the place, and then checks what a user would notice: the cube logic's
 scene, ``cube_position`` and ``gripper_cube`` say where the cubes really are (as the backend
 measures them and the robot plugin expects them), and the next command ("put it down there",
-"give it to me", "put everything back") is done with the cube where it was asked.
+"give it to me", "put everything back") is done with the cube where it was asked.  Cubes are
+compared by id (their number in the scene file), so two black O stay two cubes across a stop.
 """
 
 from __future__ import annotations
@@ -23,9 +24,10 @@ from helpers import REPO, engine_for, step, write  # noqa: E402
 from rosa.engine import hookimpl  # noqa: E402
 from rosa.engine.messages import IN_GRIPPER, WITH_USER, Intent  # noqa: E402
 from rosa.plugins.robot.backend import HANDOVER, place_of  # noqa: E402
+from rosa.plugins.scene.scenefile import load_scene_file  # noqa: E402
 
 SCENE = REPO / "scenes" / "ws1_table.yaml"
-R = ("R", "black")
+R = load_scene_file(SCENE).find("R", "black")              # the black R's id
 START, TARGET = (22.0, 8.0, 1.0), (20.0, 18.0, 1.0)
 ELSEWHERE = (24.0, 18.0, 1.0)
 
@@ -76,9 +78,10 @@ class StopWord:
 class Station:
     """The workstation, its clock, and what the tests read from it."""
 
-    def __init__(self, tmp_path, backend: str = "mujoco", options: str = "", more: str = "") -> None:
+    def __init__(self, tmp_path, backend: str = "mujoco", options: str = "", more: str = "",
+                 scene=SCENE) -> None:
         write(tmp_path, "operator.yaml", CHART)
-        ws = write(tmp_path, "ws.yaml", WS % {"scene": SCENE, "backend": backend,
+        ws = write(tmp_path, "ws.yaml", WS % {"scene": scene, "backend": backend,
                                               "options": options, "more": more})
         self.engine, self.rec, self.clock = engine_for(ws)
         self.engine.start()
@@ -119,11 +122,13 @@ class Station:
 
     # -- what the cube logic, the robot plugin and the backend say ----------------------
     def logic(self) -> dict:
-        scene = {(c.letter, c.color): tuple(c.position)
-                 for c in self.engine.runtime.blackboard["scene"]}
-        for key, pos in scene.items():
-            assert tuple(self.conditions["cube_position"](*key)) == pos
-        return scene
+        """The cube logic's scene, {id: position}; ``cube_position`` must say the same."""
+        cubes = self.engine.runtime.blackboard["scene"]
+        for c in cubes:
+            twins = sorted(t.id for t in cubes if (t.letter, t.color) == (c.letter, c.color))
+            nth = twins.index(c.id) + 1
+            assert tuple(self.conditions["cube_position"](c.letter, c.color, nth)) == tuple(c.position)
+        return {c.id: tuple(c.position) for c in cubes}
 
     def measured(self) -> dict:
         backend = self.robot.backend
@@ -131,9 +136,10 @@ class Station:
         return {key: place_of(grid, centre, key == backend.held)
                 for key, centre in backend.measured_cubes().items()}
 
-    def gripper(self):
+    def gripper(self) -> int | None:
+        """The id of the cube the cube logic believes in the gripper."""
         held = self.conditions["gripper_cube"]()
-        return None if held is None else (held.letter, held.color)
+        return None if held is None else held.id
 
     def agree(self) -> dict:
         """The scene as all of them see it; fails where any two disagree."""

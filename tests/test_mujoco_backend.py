@@ -128,7 +128,7 @@ def test_abort_stops_the_arm_and_the_action_does_not_complete(sim):
     later = sim.wait(3.0)
     assert not any(p.error for p in later)
     done = [p for p in later if p.done]                # the stop, once, with where cubes are
-    assert len(done) == 1 and done[0].cubes[("T", "black")] == (30, 8, 1)
+    assert len(done) == 1 and done[0].cubes[sim.backend.scene.find("T", "black")] == (30, 8, 1)
     assert sim.off("T", "black", (30, 8, 1)) < 1 * MM
     assert sim.gripper_empty()
     assert sim.run("home").done                  # and the robot takes new actions after

@@ -13,7 +13,7 @@ stands in for the user's hand in simulation.
 
 Abort (the paper's Abort mode) may come in any phase of an action: the backend stops the arm
 at once and, once it is at rest, :meth:`Backend.step` reports the stop done with ``cubes``:
-where every cube it can see now really is, as the cube logic names places (a grid position,
+where every cube it can see (by id) now really is, as the cube logic names places (a grid position,
 ``IN_GRIPPER`` or ``WITH_USER``), so a half-done pick or place leaves no one believing the
 gripper is empty while it holds a cube, or the other way round.
 """
@@ -31,7 +31,7 @@ from ..scene.grid import Grid
 HANDOVER = (0.50, -0.08)
 TRAY_RADIUS = 0.06       # m: a cube whose centre is this near HANDOVER is in the tray
 
-Key = tuple[str, str]                       # (letter, colour)
+Key = int                                   # a cube id (CubeMessage.id)
 Place = tuple[float, float, float]          # grid (x, y, level), IN_GRIPPER or WITH_USER
 
 
@@ -43,7 +43,7 @@ class Progress:
     error: str | None = None          # a sentence; the action failed
     detail: str = ""                  # e.g. "descending", for the trace view
     mismatch: list[str] = field(default_factory=list)   # measured vs expected, after an action
-    cubes: dict[Key, Place] = field(default_factory=dict)   # where each cube is, after an abort
+    cubes: dict[Key, Place] = field(default_factory=dict)   # where each cube is (by id), after an abort
 
 
 def place_of(grid: Grid, centre: tuple[float, float, float], held: bool) -> Place:

@@ -132,17 +132,20 @@ class RobotPlugin:
             self._found(progress.cubes)
         self.context.publish("robot_state", state)
 
-    def _found(self, cubes: dict) -> None:
-        """Report each cube the backend found somewhere else than expected (after a stop)."""
+    def _found(self, cubes: dict[int, tuple[float, float, float]]) -> None:
+        """Report each cube (by id) the backend found somewhere else than expected (after a
+        stop), with its id, so the cube logic moves that one even if it has a twin."""
         moved = []
-        for (letter, color), place in sorted(cubes.items()):
+        for key, place in sorted(cubes.items()):
             place = tuple(float(v) for v in place)
-            old = self.expected.get((letter, color))
+            old = self.expected.get(key)
             if old is not None and tuple(float(v) for v in old) == place:
                 continue
-            self.expected[(letter, color)] = place
-            self.context.publish("cube", CubeMessage(letter=letter, color=color, position=place))
-            moved.append(f"the {color} {letter} is {_where(place)}")
+            self.expected[key] = place
+            cube = self.scene.cube(key)
+            self.context.publish("cube", CubeMessage(letter=cube.letter, color=cube.color,
+                                                     position=place, id=key))
+            moved.append(f"the {self.scene.label(key)} is {_where(place)}")
         if moved:
             self.context.log("after the stop: " + "; ".join(moved))
 

@@ -205,7 +205,7 @@ class RtdeBackend:
         busy = r.getOutputIntRegister(OUT_STATE) == STATES["STATE_BUSY"]
         return Progress(detail=f"{mode} #{cmd.seq}: {'busy' if busy else 'sent'}")
 
-    def measured_cubes(self) -> dict[tuple[str, str], tuple[float, float, float]] | None:
+    def measured_cubes(self) -> dict[int, tuple[float, float, float]] | None:
         return None                       # the real arm has no cube detection
 
     # -- helpers -----------------------------------------------------------------------------

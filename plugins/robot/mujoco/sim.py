@@ -103,10 +103,10 @@ class Sim:
                 return key
         return None
 
-    def gripped(self) -> tuple[str, str] | None:
-        """The cube both finger pads touch (the one the gripper holds), if any."""
+    def gripped(self) -> int | None:
+        """The cube (its id) both finger pads touch (the one the gripper holds), if any."""
         d, m = self.data, self.model
-        touched: dict[tuple[str, str], set[int]] = {}
+        touched: dict[int, set[int]] = {}
         for i in range(d.ncon):
             g1, g2 = int(d.contact[i].geom1), int(d.contact[i].geom2)
             for pad, other in ((g1, g2), (g2, g1)):
