@@ -208,6 +208,30 @@ def test_stop_while_lifting_then_put_it_down_here(station):
     assert station.agree()[R] == ELSEWHERE
 
 
+def test_a_stop_lifting_one_of_two_black_o_leaves_that_one_in_the_gripper(tmp_path):
+    """Two identical cubes: the one whose lift was stopped (by id) is in the gripper, its twin
+    stays where it was, and "put it down here" puts that one down."""
+    scene = write(tmp_path, "twins.yaml", SCENE.read_text() + """\
+  - {letter: O, color: black, position: [4, 6, 1]}
+  - {letter: O, color: black, position: [12, 6, 1]}
+""")
+    first, second = (load_scene_file(scene).find("O", "black", n) for n in (1, 2))
+    station = Station(tmp_path, scene=scene)
+    station.move({"letter": "O", "color": "black", "position": [12, 6, 1]}, TARGET)
+    station.until("pick", "lifting", 2)
+    station.say("stop")
+    station.idle()
+    found = station.agree()
+    assert found[second] == IN_GRIPPER and station.gripper() == second
+    assert found[first] == (4.0, 6.0, 1.0)
+    station.move({"position": list(IN_GRIPPER)}, ELSEWHERE)             # "put it down here"
+    station.idle()
+    assert station.refusals() == []
+    found = station.agree()
+    assert found[second] == ELSEWHERE and found[first] == (4.0, 6.0, 1.0)
+    assert station.gripper() is None
+
+
 def test_stop_while_carrying_then_give_it(station):
     scene = stop_in(station, "place", "moving above the place", ticks=10)
     assert scene[R] == IN_GRIPPER
