@@ -3,8 +3,6 @@ one that blocks and one that asks the workstation to end."""
 
 from __future__ import annotations
 
-import signal
-import threading
 import time
 
 import py_trees
@@ -151,8 +149,7 @@ class Sleeper:
 class Quitter:
     """Asks the workstation to end when a wake word arrives: raises ``raise`` (SystemExit
     or KeyboardInterrupt) in ``in`` (rosa_tick, rosa_message, its action ``quit`` or its
-    condition ``quit_now()``), or (``raise: ctrl_c``) sends SIGINT to the main thread, as
-    a user's Ctrl-C at the terminal would."""
+    condition ``quit_now()``, which run on the loop's thread, as a Ctrl-C arrives)."""
 
     def __init__(self) -> None:
         self.config: dict = {}
@@ -161,7 +158,7 @@ class Quitter:
     @hookimpl
     def rosa_config_schema(self):
         return {"type": "object", "additionalProperties": False,
-                "properties": {"raise": {"enum": ["SystemExit", "KeyboardInterrupt", "ctrl_c"]},
+                "properties": {"raise": {"enum": ["SystemExit", "KeyboardInterrupt"]},
                                "in": {"enum": ["tick", "message", "action", "condition"]}}}
 
     @hookimpl
@@ -171,11 +168,7 @@ class Quitter:
     def _quit(self, where: str) -> bool:
         if self.config["in"] != where:
             return True
-        kind = self.config["raise"]
-        if kind == "ctrl_c":
-            signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
-            return True
-        raise SystemExit(7) if kind == "SystemExit" else KeyboardInterrupt()
+        raise SystemExit(7) if self.config["raise"] == "SystemExit" else KeyboardInterrupt()
 
     @hookimpl
     def rosa_subscriptions(self):

@@ -156,7 +156,10 @@ def test_a_plugin_that_exits_ends_the_run_cleanly_and_is_named(tmp_path, monkeyp
 
 
 def test_ctrl_c_ends_the_run_cleanly(tmp_path, monkeypatch, capsys):
-    code, err, trace = run_quitting(tmp_path, monkeypatch, capsys, "ctrl_c", "message")
+    # Ctrl-C is a KeyboardInterrupt on the loop's thread; raised there by a condition, so the
+    # test does not depend on when a signal lands (a SIGINT sent from a worker thread could
+    # land after the run had already gone on).
+    code, err, trace = run_quitting(tmp_path, monkeypatch, capsys, "KeyboardInterrupt", "condition")
     assert code == 130
     assert "interrupted (Ctrl-C)" in err
     assert 5.0 <= trace[-1]["t"] < 5.1
