@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Set up the RoSA engine in ./.venv: the Debian packages it needs, then the Python packages.
 #   ./setup.sh          the engine with its built-in plugins (MuJoCo robot, OpenCV)
-#   ./setup.sh --test   the same, installed editable, plus the test tools
+#   ./setup.sh --test   the same, installed editable, plus the test tools (and mypy)
+# The editable install is setuptools' strict mode: build/__editable__.*/rosa/ is a tree of links
+# to engine/, plugins/, ... that type checkers and editors follow (the default mode's import
+# hook is invisible to them). A new file or folder appears there on the next ./setup.sh --test.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -25,7 +28,7 @@ fi
 [ -x .venv/bin/python ] || python3 -m venv .venv
 pip=(.venv/bin/pip install -q --disable-pip-version-check)
 if [ "${1:-}" = "--test" ]; then
-  "${pip[@]}" -e '.[robot,speech,test]'
+  "${pip[@]}" -e '.[robot,speech,test]' --config-settings editable_mode=strict
 else
   "${pip[@]}" '.[robot,speech]'
 fi
