@@ -120,6 +120,7 @@ class CompiledAction:
 
 def compile_action(item: Any, where: Where, registry: Registry) -> CompiledAction:
     """Resolve one action item from YAML against the registry (stage two)."""
+    raw: Any
     if isinstance(item, str):
         name, raw = item, {}
     elif isinstance(item, dict) and len(item) == 1:

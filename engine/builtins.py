@@ -89,7 +89,7 @@ def _log(ctx: ActionContext, text: Any) -> None:
     ctx.log(str(text))
 
 
-ANY = {}
+ANY: dict[str, Any] = {}
 _say, _check_say = _topic_action("say")
 _screen, _check_screen = _topic_action("screen")
 

@@ -16,6 +16,7 @@ from typing import Any, Protocol
 
 from .errors import RosaError
 from .grants import Grants
+from .messages import Message
 
 Subscriber = Callable[[str, Any], None]
 Refused = Callable[[str, str, str], None]     # (topic, source, reason)
@@ -73,12 +74,12 @@ class Bus:
         self.grants = grants or Grants()
         self.on_refused: Refused | None = None    # set by the workstation: traces refusals
         self.dropped: dict[str, int] = {}         # topic -> messages dropped, full queue
-        self._types: dict[str, type] = {}
+        self._types: dict[str, type[Message]] = {}
         self._subscribers: dict[str, list[Subscriber]] = {}
         self._wildcard: list[Subscriber] = []
 
     # -- topics ---------------------------------------------------------------
-    def declare(self, topic: str, message_type: type) -> None:
+    def declare(self, topic: str, message_type: type[Message]) -> None:
         """Declare ``topic`` to carry ``message_type``; redeclaring with another type fails."""
         known = self._types.get(topic)
         if known is not None and known is not message_type:
@@ -90,10 +91,10 @@ class Bus:
         self._subscribers.setdefault(topic, [])
 
     @property
-    def topics(self) -> dict[str, type]:
+    def topics(self) -> dict[str, type[Message]]:
         return dict(self._types)
 
-    def type_of(self, topic: str) -> type:
+    def type_of(self, topic: str) -> type[Message]:
         try:
             return self._types[topic]
         except KeyError:

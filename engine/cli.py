@@ -85,7 +85,7 @@ def run(args: argparse.Namespace, out: Console, err: Console) -> int:
     if args.scenario and not args.realtime and mode in ("auto", "rich"):
         mode = "lines"  # as fast as possible: a live view could not be read anyway
     scenario = None
-    if args.scenario:
+    if scenario_path:
         scenario = load_scenario(scenario_path, loaded.registry, loaded.known_events(), loaded.charts)
     writer = JsonlWriter(args.trace) if args.trace else None
     if writer:

@@ -219,6 +219,7 @@ class _Parser:
                 if text[i] in "'\"":
                     self.fail(f"a closing {text[i]!r}", len(text), "end of expression")
                 self.fail(_HINTS.get(text[i], "a value or an operator"), i, repr(text[i]))
+            value: str | float
             if m["str"] is not None:
                 value = _UNESCAPE.sub(lambda e, at=i: self.escape(e, at), m["str"][1:-1])
                 tokens.append(_Tok("str", value, i, m[0]))

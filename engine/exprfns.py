@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Callable, Mapping
-from typing import Any
+from typing import Any, cast
 
 from .limits import MAX_EXPR_ITEMS, MAX_INT_BITS, MAX_ROUND_DIGITS
 
@@ -83,8 +83,8 @@ def postfix(inner: Fn, steps: list[tuple[str | None, Fn | None]]) -> Fn:
     """``inner.a[k].b``: each step an attribute name or an index closure, applied in a loop."""
     def fn(s: Scope) -> Any:
         obj = inner(s)
-        for name, key in steps:
-            obj = attribute(obj, name) if key is None else index(obj, key(s))
+        for name, key in steps:  # (name, None) or (None, key)
+            obj = index(obj, key(s)) if key is not None else attribute(obj, cast(str, name))
         return obj
     return fn
 

@@ -48,7 +48,7 @@ BUDGET, START_BUDGET = 1.0, 60.0
 def watchdog_budgets(loaded: Loaded) -> tuple[float, float, dict[str, float]]:
     """(budget of a watched call, of rosa_start/rosa_stop, {plugin: its own budget}) from
     the workstation's ``watchdog:`` and the plugins' ``rosa_call_budget``, for its clock."""
-    data = loaded.data.get("watchdog") or {}
+    data: Any = loaded.data.get("watchdog") or {}  # a YamlMap where get() reads a line
     root = Where(str(loaded.file), loaded.data.line_of("watchdog"), "watchdog")
 
     def get(key: str, default: float) -> float:
@@ -293,9 +293,10 @@ class Engine:
     # -- hot reload -------------------------------------------------------------------
     def replace_chart(self, path: Path, spec: ChartSpec) -> None:
         """Swap in a reloaded chart, keeping the active state if the new chart still has it."""
-        index = next((i for i, c in enumerate(self.charts) if Path(c.spec.file) == Path(path)), None)
+        index = next((i for i, c in enumerate(self.charts) if Path(c.spec.file) == Path(path)),
+                     len(self.charts))
         new = self._chart(spec)
-        old = self.charts[index] if index is not None else None
+        old = self.charts[index] if index < len(self.charts) else None
         if old is not None and old.started and old.state in spec.all_states:
             before = _active_trees(old)
             new.machine.set_state(old.state)

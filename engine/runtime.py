@@ -17,6 +17,7 @@ from typing import Any
 from .blackboard import Blackboard, Scope
 from .bus import Bus
 from .clock import Clock
+from .messages import Message
 from .trace import Trace
 
 # Names every expression may use besides blackboard keys and topics.
@@ -30,7 +31,7 @@ class Registry:
     actions: dict[str, Any] = field(default_factory=dict)      # name -> ActionSpec
     functions: dict[str, Callable[..., Any]] = field(default_factory=dict)
     nodes: dict[str, Any] = field(default_factory=dict)        # node type -> NodeSpec
-    topics: dict[str, type] = field(default_factory=dict)
+    topics: dict[str, type[Message]] = field(default_factory=dict)
     blackboard: dict[str, Any] = field(default_factory=dict)   # key -> initial value
     actuators: set[str] = field(default_factory=set)           # topics only grantees publish on
     owners: dict[str, str] = field(default_factory=dict)       # "action:say" -> plugin

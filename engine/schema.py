@@ -158,7 +158,7 @@ class Validator:
                     self._check(value, alt, where)
                     return
             if all(req and len(req) == 1 for req in keyed):
-                kinds = [req[0] for req in keyed]
+                kinds = [req[0] for req in keyed if req]
                 raise ConfigError(
                     where.child(str(key), line_of(value, key, where.line)),
                     f"unknown {schema.get('x-kind', 'entry')} '{key}'{suggest(str(key), kinds)}; "
@@ -173,8 +173,8 @@ class Validator:
                 errors.append(exc)
         # Prefer the alternative of the right type: its error says more.
         for alt, err in zip(alts, errors):
-            kinds = self._resolve(alt).get("type")
-            names = [kinds] if isinstance(kinds, str) else (kinds or [])
+            types = self._resolve(alt).get("type")
+            names = [types] if isinstance(types, str) else (types or [])
             if any(_is(value, k) for k in names) and err.where.path != where.path:
                 raise err
         raise ConfigError(where, f"expected {self._expected(schema)}, got {describe(value)}")

@@ -222,6 +222,7 @@ class _Model:
     """The object ``transitions`` attaches ``state`` and triggers to; one per chart."""
 
     state: str
+    trigger: Callable[..., bool]   # trigger(event, **data): attached by transitions
 
 
 class Chart:
@@ -347,7 +348,7 @@ class Chart:
         path = self.spec.initial
         spec = self.spec.all_states[path]
         self._entered(spec, None)
-        while spec.children:
+        while spec.children and spec.initial is not None:  # a compound state has an initial
             spec = self.spec.all_states[spec.initial]
             self.machine.set_state(spec.full)
             self._entered(spec, None)

@@ -63,3 +63,13 @@ def test_a_wheel_carries_every_plugin_folder_and_data_file(tmp_path):
     missing = sorted(expected - shipped)
     assert not missing, f"a normal install leaves out {missing}"
     assert "rosa/plugins/newmodality/__init__.py" in shipped
+
+
+@pytest.mark.slow
+def test_the_type_check_resolves_rosa_and_passes_on_the_engine():
+    """``mypy`` as configured in pyproject.toml (the engine and its plugin API, by their rosa.*
+    names); an error names the file and line."""
+    done = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
+    assert "Success: no issues found" in done.stdout

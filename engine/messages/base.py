@@ -40,7 +40,7 @@ class _Spec:
         if params is None or not params.frozen:
             raise TypeError(f"message type {cls.__name__} must be a frozen dataclass")
         hints = typing.get_type_hints(cls)
-        fields = dataclasses.fields(cls)
+        fields = dataclasses.fields(typing.cast(Any, cls))  # a dataclass: checked above
         kinds = {f.name: kind(hints[f.name], f.metadata) for f in fields}
         if "type" in kinds:
             raise TypeError(f"message type {cls.__name__} may not have a field called 'type'")

@@ -146,7 +146,7 @@ def json_value(v: Any) -> Any:
     if v is None or type(v) in (str, int, bool):
         return v
     if isinstance(v, numbers.Real) and not isinstance(v, bool):
-        if not -_MAX <= v <= _MAX:
+        if not -_MAX <= v <= _MAX:  # type: ignore[operator]  # typeshed's Real lacks <=
             raise Invalid(f"expected a finite number, got {show(v)}")
         if type(v) is float:
             return v
