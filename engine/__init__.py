@@ -6,6 +6,6 @@ Nothing in this package imports a plugin; modalities arrive through the hooks in
 
 __version__ = "0.1.0"
 
-from .hookspecs import hookimpl  # noqa: E402  (the marker plugins decorate with)
+from .hookspecs import PluginContext, Subscriber, hookimpl  # noqa: E402  (what plugins import)
 
-__all__ = ["hookimpl", "__version__"]
+__all__ = ["PluginContext", "Subscriber", "hookimpl", "__version__"]

@@ -14,13 +14,64 @@ watchdog budget (the workstation's ``watchdog:``); a plugin over it is marked fa
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, Protocol
 
 import pluggy
 
 PROJECT = "rosa"
 hookspec = pluggy.HookspecMarker(PROJECT)
 hookimpl = pluggy.HookimplMarker(PROJECT)
+
+
+class PluginContext(Protocol):
+    """What a plugin is handed in :func:`rosa_configure` and :func:`rosa_start`: its view of
+    the workstation.  The engine implements it in ``rosa.engine.plugins``; a
+    plugin uses only what is named here."""
+
+    name: str                     # the plugin's name in the workstation file
+
+    @property
+    def bus(self) -> Any: ...
+    @property
+    def clock(self) -> Any: ...             # ``now() -> float``, in seconds
+    @property
+    def blackboard(self) -> Any: ...
+
+    @property
+    def simulated(self) -> bool:
+        """The clock is simulated (a scenario, ``check``): time moves only when the loop
+        advances it, so a plugin does inline what its threads do live."""
+        ...
+
+    def path(self, value: str) -> Path:
+        """A path from the plugin's config, relative to the workstation file."""
+        ...
+
+    def publish(self, topic: str, message: Any) -> bool:
+        """Publish as this plugin; on an actuator topic only if the workstation grants it."""
+        ...
+
+    def raise_event(self, name: str, data: Any = None) -> None:
+        """Raise a statechart event, as a behaviour's ``raise`` action does."""
+        ...
+
+    def log(self, text: str) -> None:
+        """A line in the trace (and the live view's log), from this plugin."""
+        ...
+
+    def error(self, message: str) -> None:
+        """Report an error the plugin survived (a device that failed once, a bad message):
+        an ``error`` event in the trace, counted by the live view."""
+        ...
+
+    def emit(self, kind: str, **data: Any) -> None:
+        """Any other trace event of this plugin, e.g. ``emit("speech", rms=0.2)``."""
+        ...
+
+
+Subscriber = Callable[[Any], None]    # fn(message), for :func:`rosa_subscriptions`
 
 
 # -- declaration: called while a workstation loads, before any device is opened ----------
@@ -35,7 +86,7 @@ def rosa_config_schema() -> dict[str, Any]:
 
 
 @hookspec
-def rosa_configure(config: dict[str, Any], context: Any) -> None:
+def rosa_configure(config: dict[str, Any], context: PluginContext) -> None:
     """Receive the validated config and the workstation context (bus, clock, blackboard).
 
     Called once while loading, for ``check`` and ``graph`` as well as a run: read the
@@ -121,18 +172,23 @@ def rosa_tree_nodes() -> dict[str, Any]:
 # -- run: called by the loop of a running workstation ----------------------------------
 
 @hookspec
-def rosa_start(context: Any) -> None:
+def rosa_start(context: PluginContext) -> None:
     """Open devices and start edge threads; the loop starts ticking after this returns."""
 
 
 @hookspec
-def rosa_subscriptions() -> list[str]:
-    """Return the topics whose messages this plugin receives through :func:`rosa_message`."""
+def rosa_subscriptions() -> dict[str, Subscriber] | list[str]:
+    """Return what this plugin receives: ``{topic: fn(message)}``, e.g.
+    ``{"robot_action": self.on_action}``; each message on the topic is handed to its
+    function, on the loop when the bus is drained, within the watchdog's budget.
+
+    A list of topics instead hands every message to :func:`rosa_message`.
+    """
 
 
 @hookspec
 def rosa_message(topic: str, message: Any) -> None:
-    """Receive one message on a subscribed topic, on the loop, when the bus is drained."""
+    """Receive one message on a topic :func:`rosa_subscriptions` lists."""
 
 
 @hookspec

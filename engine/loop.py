@@ -131,9 +131,7 @@ class Engine:
         for name in loaded.run_trees:
             self.trees[name].users += 1
         self.runtime.bus.subscribe("*", self._on_message)
-        for name, result in self.host.call_each("rosa_subscriptions"):
-            for topic in result or []:
-                self.runtime.bus.subscribe(topic, self.host.deliverer(name))
+        self.host.subscribe(self.runtime.bus)
         self.watchdog = Watchdog()
         self.host.watch(self.watchdog, *watchdog_budgets(loaded))
         self.runtime.blackboard.on_change(

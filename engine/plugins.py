@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.metadata
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,6 +19,7 @@ from typing import Any
 import pluggy
 
 from . import hookspecs
+from .clock import SimClock
 from .errors import ExitRequest, PluginError
 from .runtime import Runtime
 from .schema import suggest
@@ -68,7 +69,8 @@ def resolve_plugin(use: str) -> Any:
 
 @dataclass
 class PluginContext:
-    """What a plugin is handed in ``rosa_configure`` and ``rosa_start``."""
+    """What a plugin is handed in ``rosa_configure`` and ``rosa_start``: the engine's
+    implementation of :class:`rosa.engine.hookspecs.PluginContext`."""
 
     name: str
     runtime: Runtime
@@ -95,11 +97,41 @@ class PluginContext:
         """Publish as this plugin; on an actuator topic only if the workstation grants it."""
         return self.runtime.bus.publish(topic, message, f"plugin:{self.name}")
 
+    @property
+    def simulated(self) -> bool:
+        return isinstance(self.runtime.clock, SimClock)
+
     def raise_event(self, name: str, data: Any = None) -> None:
         self.runtime.raise_event(name, data)
 
     def log(self, text: str) -> None:
-        self.runtime.trace.emit("log", f"plugin:{self.name}", text=text)
+        self.emit("log", text=text)
+
+    def error(self, message: str) -> None:
+        self.emit("error", message=message)
+
+    def emit(self, kind: str, **data: Any) -> None:
+        self.runtime.trace.emit(kind, f"plugin:{self.name}", **data)
+
+
+# pluggy's hookimpl options that change how a hook is called; the engine calls each
+# implementation on its own (isolation, the watchdog), in registration order, so it
+# cannot honour them and refuses them rather than let them pass ``check`` and never run
+UNHONOURED = ("wrapper", "hookwrapper", "tryfirst", "trylast")
+
+
+def _refuse_unhonoured(name: str, pm: pluggy.PluginManager, plugin: Any) -> None:
+    for caller in pm.get_hookcallers(plugin) or ():
+        for impl in caller.get_hookimpls():
+            if impl.plugin is not plugin:
+                continue
+            options = [o for o in UNHONOURED if getattr(impl, o, False)]
+            if options:
+                marks = ", ".join(f"{o}=True" for o in options)
+                raise PluginError(
+                    f"plugin '{name}': {caller.name} is marked @hookimpl({marks}), which the "
+                    f"engine does not honour (it calls each plugin's {caller.name} on its own, "
+                    f"in the order of the workstation's plugins); remove {marks}")
 
 
 class PluginHost:
@@ -125,6 +157,11 @@ class PluginHost:
             self.pm.register(plugin, name=name)
         except pluggy.PluginValidationError as exc:
             raise PluginError(f"plugin '{name}' is not valid: {exc}") from None
+        try:
+            _refuse_unhonoured(name, self.pm, plugin)
+        except PluginError:
+            self.pm.unregister(plugin)
+            raise
         self.plugins[name] = plugin
         self.status[name] = "ok"
 
@@ -171,10 +208,12 @@ class PluginHost:
             calls.append((impl.plugin_name, impl.function, [kw[a] for a in impl.argnames]))
         return self._run(hook, calls)
 
-    def _run(self, hook: str, calls: list[Call]) -> list[tuple[str, Any]]:
+    def _run(self, hook: str, calls: list[Call], where: str | None = None) -> list[tuple[str, Any]]:
         """Make the calls (through the watchdog for the loop's hooks) and deal with what
         each did: a result, an exception (the plugin fails), an overrun (it fails and the
-        robot stops) or an exit request (raised once every call has been made)."""
+        robot stops) or an exit request (raised once every call has been made); ``where``:
+        what the trace names for ``hook`` (a subscriber's function)."""
+        where = where or hook
         watched = self.watchdog is not None and hook in WATCHED
         default = self.slow_budget if hook in SLOW else self.budget
 
@@ -190,16 +229,16 @@ class PluginHost:
             if o.ok:
                 results.append((o.name, o.value))
             elif o.overran:
-                self.fail(o.name, hook, f"{hook} took more than {budget_of(o.name):g} s")
+                self.fail(o.name, where, f"{where} took more than {budget_of(o.name):g} s")
                 overran.append(o.name)
             elif isinstance(o.value, Exception):
-                self.fail(o.name, hook, o.value)
+                self.fail(o.name, where, o.value)
             elif isinstance(o.value, KeyboardInterrupt) and not watched:
                 raise o.value      # on the caller's thread it may be the user's Ctrl-C
             elif exit_request is None:
-                exit_request = ExitRequest(o.name, hook, o.value)
+                exit_request = ExitRequest(o.name, where, o.value)
         if overran and hook != "rosa_emergency_stop":
-            self.emergency_stop(f"plugin '{overran[0]}' did not return from {hook} "
+            self.emergency_stop(f"plugin '{overran[0]}' did not return from {where} "
                                 f"within {budget_of(overran[0]):g} s")
         if exit_request is not None:
             raise exit_request
@@ -226,12 +265,33 @@ class PluginHost:
     def implements(self, name: str, hook: str) -> bool:
         return any(True for _ in self._impls(hook, only=name))
 
-    def deliverer(self, name: str):
-        """A bus subscriber that hands messages to plugin ``name``'s ``rosa_message``."""
-        impls = list(self._impls("rosa_message", only=name))
+    def subscribe(self, bus: Any) -> None:
+        """Subscribe each live plugin to the topics its ``rosa_subscriptions`` names: a
+        ``{topic: fn(message)}`` hands each message to its function, a list of topics to
+        ``rosa_message``; either way through :meth:`_run`, so the watchdog covers them."""
+        for name, result in self.call_each("rosa_subscriptions"):
+            if isinstance(result, Mapping):
+                for topic, fn in result.items():
+                    if not callable(fn):
+                        raise PluginError(f"plugin '{name}': rosa_subscriptions gives "
+                                          f"{type(fn).__name__} for topic '{topic}', not a "
+                                          f"function of the message")
+                    bus.subscribe(topic, self._deliverer(name, fn))
+            else:
+                for topic in result or ():
+                    bus.subscribe(topic, self._deliverer(name, None))
+
+    def _deliverer(self, name: str, fn: Callable[[Any], None] | None):
+        """A bus subscriber that hands messages to ``fn`` of plugin ``name`` (None: to its
+        ``rosa_message``), on the watchdog's worker as the hook itself."""
+        impls = list(self._impls("rosa_message", only=name)) if fn is None else []
+        where = None if fn is None else f"rosa_subscriptions ({getattr(fn, '__name__', fn)})"
 
         def deliver(topic: str, message: Any) -> None:
             if name in self.failed:
+                return
+            if fn is not None:
+                self._run("rosa_message", [(name, fn, [message])], where)
                 return
             kwargs = {"topic": topic, "message": message}
             self._run("rosa_message", [(name, impl.function, [kwargs[a] for a in impl.argnames])

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.actions import ActionSpec
 from rosa.engine.messages import CubeAction, CubeMessage, RobotAction, RobotState
 
@@ -25,7 +25,7 @@ from .scene import CubeScene
 
 class CubesPlugin:
     def __init__(self) -> None:
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.scene: CubeScene | None = None      # as the robot reports it
         self.planned: CubeScene | None = None    # after the queued actions
         self.next_id = 1
@@ -38,7 +38,7 @@ class CubesPlugin:
                                          "description": "scene file (grid, robot base, cubes)"}}}
 
     @hookimpl
-    def rosa_configure(self, config: dict, context: Any) -> None:
+    def rosa_configure(self, config: dict, context: PluginContext) -> None:
         scene_file = load_scene_file(context.path(config["scene"]))
         self.context = context
         self.scene_file = scene_file
@@ -59,27 +59,27 @@ class CubesPlugin:
         return ["robot_action"]     # only for the cube actions the workstation granted
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["cube_action", "cube", "robot_state", "robot_action"]
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"cube_action": self.submit, "cube": self.on_cube,
+                "robot_state": self.on_robot_state, "robot_action": self.on_robot_action}
 
-    @hookimpl
-    def rosa_message(self, topic: str, message: Any) -> None:
-        if topic == "cube_action":
-            self.submit(message)
-        elif topic == "cube":
-            key = self.scene.find(message) if isinstance(message.position, tuple) else None
-            if key is None:
-                self.context.log(f"cube update ignored: it needs a position and the cube's id, or a "
-                                 f"letter and colour only one cube has, got {message}")
-                return
-            self.scene.move(key, message.position)
-            self._publish_scene()
-        elif topic == "robot_action":
-            self.in_flight.discard(message.action_id)   # now delivered to the robot too
-        elif topic == "robot_state" and isinstance(message, RobotState):
-            idle = message.state != "busy" and not message.queue and message.current is None
-            if idle and not self.in_flight:
-                self.planned = self.scene.copy()   # nothing pending: plan from what is real
+    def on_cube(self, message: CubeMessage) -> None:
+        """The robot (or a camera) says where a cube is now."""
+        key = self.scene.find(message) if isinstance(message.position, tuple) else None
+        if key is None:
+            self.context.log(f"cube update ignored: it needs a position and the cube's id, or a "
+                             f"letter and colour only one cube has, got {message}")
+            return
+        self.scene.move(key, message.position)
+        self._publish_scene()
+
+    def on_robot_action(self, message: RobotAction) -> None:
+        self.in_flight.discard(message.action_id)   # now delivered to the robot too
+
+    def on_robot_state(self, message: RobotState) -> None:
+        idle = message.state != "busy" and not message.queue and message.current is None
+        if idle and not self.in_flight:
+            self.planned = self.scene.copy()   # nothing pending: plan from what is real
 
     def submit(self, action: CubeAction) -> bool:
         """Check ``action``; queue its robot actions or publish the refusal."""

@@ -24,7 +24,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
+from rosa.engine.messages import Selection
 
 from . import fusion
 from .people import People
@@ -33,7 +34,7 @@ from .people import People
 class InteractionPlugin:
     def __init__(self) -> None:
         self.people = People()
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
 
     @hookimpl
     def rosa_config_schema(self) -> dict:
@@ -43,40 +44,35 @@ class InteractionPlugin:
                                "min_iou": {"type": "number", "minimum": 0, "maximum": 1}}}
 
     @hookimpl
-    def rosa_configure(self, config: dict, context: Any) -> None:
+    def rosa_configure(self, config: dict, context: PluginContext) -> None:
         self.context = context
         self.people = People(forget_after=config.get("forget_after", 2.0),
                              min_iou=config.get("min_iou", 0.05))
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["body", "attention", "selection"]
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"body": lambda m: self.people.see_body(m, self._now()),
+                "attention": lambda m: self.people.see_attention(m, self._now()),
+                "selection": self.on_selection}
 
-    @hookimpl
-    def rosa_message(self, topic: str, message: Any) -> None:
-        now = self.context.clock.now()
-        if topic == "body":
-            self.people.see_body(message, now)
-        elif topic == "attention":
-            self.people.see_attention(message, now)
-        elif topic == "selection":
-            bb = self.context.blackboard
-            session = self._session()
-            where = tuple(message.cell)
-            if bb.get("gesture_paused"):
-                self.context.log(f"selection at {where} ignored: the robot is moving")
-            elif message.body_id < 0:
-                self.context.log(f"selection at {where} ignored: it does not say whose pointing "
-                                 "it is (a Selection carries the body it came from)")
-            elif session < 0:
-                self.context.log(f"selection at {where} by body {message.body_id} ignored: "
-                                 "nobody is signed in")
-            elif message.body_id != session:
-                self.context.log(f"selection by body {message.body_id} ignored: not the "
-                                 f"signed-in person (body {session}); it was at {where}")
-            else:
-                # timed by when the pointing was made, not by the tick it arrives on
-                self.people.see_selection(message, message.timestamp or now)
+    def on_selection(self, message: Selection) -> None:
+        bb = self.context.blackboard
+        session = self._session()
+        where = tuple(message.cell)
+        if bb.get("gesture_paused"):
+            self.context.log(f"selection at {where} ignored: the robot is moving")
+        elif message.body_id < 0:
+            self.context.log(f"selection at {where} ignored: it does not say whose pointing "
+                             "it is (a Selection carries the body it came from)")
+        elif session < 0:
+            self.context.log(f"selection at {where} by body {message.body_id} ignored: "
+                             "nobody is signed in")
+        elif message.body_id != session:
+            self.context.log(f"selection by body {message.body_id} ignored: not the "
+                             f"signed-in person (body {session}); it was at {where}")
+        else:
+            # timed by when the pointing was made, not by the tick it arrives on
+            self.people.see_selection(message, message.timestamp or self._now())
 
     def _now(self) -> float:
         return self.context.clock.now()

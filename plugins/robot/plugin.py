@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.errors import PluginError
 from rosa.engine.messages import IN_GRIPPER, WITH_USER, CubeMessage, RobotAction, RobotState
 
@@ -25,7 +25,7 @@ BACKENDS = ("dryrun", "mujoco", "rtde")
 class RobotPlugin:
     def __init__(self) -> None:
         self.config: dict = {}
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.queue: RobotQueue | None = None
         self.backend: Any = None
 
@@ -48,7 +48,7 @@ class RobotPlugin:
         }
 
     @hookimpl
-    def rosa_configure(self, config: dict, context: Any) -> None:
+    def rosa_configure(self, config: dict, context: PluginContext) -> None:
         self.config = config
         self.context = context
         self.scene_path = context.path(config["scene"])
@@ -83,7 +83,7 @@ class RobotPlugin:
         return RtdeBackend(self.scene_path, **options)
 
     @hookimpl
-    def rosa_start(self, context: Any) -> None:
+    def rosa_start(self, context: PluginContext) -> None:
         self.backend = self._make_backend()
         self.backend.start()
         self.queue = RobotQueue(self.backend, self._report)
@@ -100,12 +100,8 @@ class RobotPlugin:
             self.queue.submit(RobotAction(mode="abort"), self.context.clock.now())
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["robot_action"]
-
-    @hookimpl
-    def rosa_message(self, topic: str, message: RobotAction) -> None:
-        self.queue.submit(message, self.context.clock.now())
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"robot_action": lambda action: self.queue.submit(action, self.context.clock.now())}
 
     @hookimpl
     def rosa_tick(self, now: float) -> None:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.actions import ActionSpec
 from rosa.engine.errors import PluginError, RosaError
 from rosa.engine.messages import Body, ProjectorFrame, Selection, Spot
@@ -22,7 +22,7 @@ from .scenefile import load_scene_file
 
 class ScenePlugin:
     def __init__(self) -> None:
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.calibration: Any = None
         self.frame = ProjectorFrame()
         self.feedback = True
@@ -40,7 +40,7 @@ class ScenePlugin:
         }
 
     @hookimpl
-    def rosa_configure(self, config: dict, context: Any) -> None:
+    def rosa_configure(self, config: dict, context: PluginContext) -> None:
         self.context = context
         self.scene = load_scene_file(context.path(config["scene"]))
         self.feedback = config.get("feedback", True)
@@ -56,15 +56,17 @@ class ScenePlugin:
         return {"projector_summary": "projector: dark"}
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["spot", "selection", "projector"]
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"projector": self.on_projector, "spot": self.on_pointing,
+                "selection": self.on_pointing}
 
-    @hookimpl
-    def rosa_message(self, topic: str, message: Any) -> None:
-        if topic == "projector":
-            self.frame = message
-            self.context.blackboard.set("projector_summary", self._summary())
-        elif self.feedback and isinstance(message, (Spot, Selection)):
+    def on_projector(self, message: ProjectorFrame) -> None:
+        self.frame = message
+        self.context.blackboard.set("projector_summary", self._summary())
+
+    def on_pointing(self, message: Spot | Selection) -> None:
+        """Where the user points: the projector shows it, with feedback on."""
+        if self.feedback:
             self.context.publish("projector", self._frame_for())
 
     def _frame_for(self) -> ProjectorFrame:

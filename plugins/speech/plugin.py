@@ -49,7 +49,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.actions import ActionSpec
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say, Utterance
@@ -67,7 +67,7 @@ from .voices import default_folder, learn, learn_on, protect, user_files, voice_
 
 class SpeechPlugin:
     def __init__(self) -> None:
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.config: dict[str, Any] = {}
         self.c: dict[str, dict[str, Any]] = {}
         self.domain: Any = None
@@ -102,7 +102,7 @@ class SpeechPlugin:
         return SCHEMA
 
     @hookimpl
-    def rosa_configure(self, config: dict[str, Any], context: Any) -> None:
+    def rosa_configure(self, config: dict[str, Any], context: PluginContext) -> None:
         self.context, self.config, self.c = context, config, merged(config)
         check(self.c)
         path = context.path(config["domain"]) if "domain" in config else DEFAULT_DOMAIN
@@ -163,10 +163,10 @@ class SpeechPlugin:
 
     # -- run ----------------------------------------------------------------------------
     @hookimpl
-    def rosa_start(self, context: Any) -> None:
+    def rosa_start(self, context: PluginContext) -> None:
         self.context = context
         c = self.c
-        sim = type(context.clock).__name__ == "SimClock"
+        sim = context.simulated
         try:
             for loose in protect(self.voices):
                 context.log(f"speech: {loose} was readable by others; made it owner-only")
@@ -226,26 +226,44 @@ class SpeechPlugin:
         return found or LETTERS
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["audio_file", "speech_text", "say"]
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"audio_file": self.on_audio_file, "speech_text": self.on_speech_text,
+                "say": self.on_say}
 
-    @hookimpl
-    def rosa_message(self, topic: str, message: Any) -> None:
-        now = self.context.clock.now()
+    def on_audio_file(self, message: AudioFile) -> None:
+        """A recording played into the microphone (a scenario's ``audio_file``)."""
         try:
-            if topic == "audio_file":
-                samples = read_wav(self._wav(message.path))
-                with self.lock:
-                    self.player.add(samples, now)
-            elif topic == "speech_text" and isinstance(message, SpeechText) and self.pipeline:
-                self.context.publish("utterance", Utterance(text=message.text, confidence=message.confidence,
-                                                            start=now, end=now))
-                self.pipeline.understood(message.text, message.confidence, now)
-            elif topic == "say" and isinstance(message, Say) and self.speaker is not None:
-                self.speaker.say(message, now)
-        except SpeechError as exc:       # a user's mistake: said once, the plugin goes on
-            self.context.log(str(exc))
-            self.context.runtime.trace.emit("error", f"plugin:{self.context.name}", message=str(exc))
+            samples = read_wav(self._wav(message.path))
+        except SpeechError as exc:
+            self._survive(exc)
+            return
+        with self.lock:
+            self.player.add(samples, self.context.clock.now())
+
+    def on_speech_text(self, message: SpeechText) -> None:
+        """Text standing in for what was heard: understood as if decoded."""
+        if self.pipeline is None:
+            return
+        now = self.context.clock.now()
+        self.context.publish("utterance", Utterance(text=message.text, confidence=message.confidence,
+                                                    start=now, end=now))
+        try:
+            self.pipeline.understood(message.text, message.confidence, now)
+        except SpeechError as exc:
+            self._survive(exc)
+
+    def on_say(self, message: Say) -> None:
+        if self.speaker is None:
+            return
+        try:
+            self.speaker.say(message, self.context.clock.now())
+        except SpeechError as exc:
+            self._survive(exc)
+
+    def _survive(self, exc: SpeechError) -> None:
+        """A user's mistake or a device that failed once: said, and the plugin goes on."""
+        self.context.log(str(exc))
+        self.context.error(str(exc))
 
     @hookimpl
     def rosa_tick(self, now: float) -> None:
@@ -305,7 +323,7 @@ class SpeechPlugin:
 
     def _off_loop(self, work: Any, *args: Any) -> None:
         """Learning takes about a second a sentence: a thread does it, live."""
-        if type(self.context.clock).__name__ == "SimClock":
+        if self.context.simulated:
             work(*args)
         else:
             threading.Thread(target=work, args=args, name="rosa-voice", daemon=True).start()

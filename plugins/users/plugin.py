@@ -32,7 +32,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.actions import ActionSpec, is_expression
 from rosa.engine.errors import ConfigError, PluginError, Where
 from rosa.engine.runtime import ActionContext, Registry
@@ -90,7 +90,7 @@ class UsersPlugin:
         self.path: Path = default_path()
         self.threshold = DEFAULT_THRESHOLD
         self.store: UserStore | None = None
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.current: int | None = None   # the user signed in at this workstation
 
     # -- declaration -------------------------------------------------------------------
@@ -99,7 +99,7 @@ class UsersPlugin:
         return CONFIG_SCHEMA
 
     @hookimpl
-    def rosa_configure(self, config: dict[str, Any], context: Any) -> None:
+    def rosa_configure(self, config: dict[str, Any], context: PluginContext) -> None:
         self.context = context
         self.threshold = float(config.get("identify_threshold", DEFAULT_THRESHOLD))
         self.seed = list(config.get("seed") or [])
@@ -158,7 +158,7 @@ class UsersPlugin:
 
     # -- run ---------------------------------------------------------------------------
     @hookimpl
-    def rosa_start(self, context: Any) -> None:
+    def rosa_start(self, context: PluginContext) -> None:
         self.context = context
         if self.private:
             self._tmp = tempfile.TemporaryDirectory(prefix="rosa-users-")
@@ -182,11 +182,10 @@ class UsersPlugin:
         return {"registration": None}
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["registration"]
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"registration": self.on_registration}
 
-    @hookimpl
-    def rosa_message(self, topic: str, message: Any) -> None:
+    def on_registration(self, message: Registration) -> None:
         """A registration (from WS2's form, or a scenario standing in for it)."""
         now = self.context.clock.now()
         store = self._store()
