@@ -6,7 +6,7 @@ from __future__ import annotations
 import sys
 
 import pytest
-from helpers import engine_for, step, write
+from helpers import REPO, engine_for, step, write
 from rosa.engine.clock import SimClock
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say
@@ -59,6 +59,8 @@ class Wrapped:
     def rosa_tick(self, now):
         yield
 """
+
+SCENE = REPO / "scenes/ws1_table.yaml"
 
 WS = """
 workstation: api
@@ -126,3 +128,96 @@ def test_a_hookimpl_option_the_engine_does_not_honour_is_refused_at_load(tmp_pat
     assert message.startswith(f"{ws}:3: ")
     assert (f"plugin 'wrapped': rosa_tick is marked @hookimpl({option}=True), which the engine "
             f"does not honour") in message
+
+
+# -- robot backends from the entry-point group rosa.robot_backends ------------------------
+
+BACKEND = """
+from rosa.plugins.robot.backend import Progress
+from rosa.plugins.robot.backends import BackendSpec
+
+
+class Blinky:
+    '''A third party's robot: it blinks instead of moving, ``blinks`` times an action.'''
+
+    name = "blinky"
+
+    def __init__(self, scene, blinks):
+        self.scene, self.blinks, self.done = scene, blinks, []
+
+    def start(self): pass
+    def stop(self): pass
+    def abort(self, now): pass
+    def measured_cubes(self): return None
+
+    def begin(self, action, now):
+        self.done.append(f"{action.mode} x{self.blinks}")
+
+    def step(self, now):
+        return Progress(done=True)
+
+
+BACKEND = BackendSpec({"type": "object", "additionalProperties": False, "required": ["blinks"],
+                       "properties": {"blinks": {"type": "integer", "minimum": 1}}},
+                      lambda scene, options: Blinky(scene, **options))
+"""
+
+ROBOT_WS = f"""
+workstation: blink
+plugins:
+  - use: robot
+    config:
+      backend: %(backend)s
+      scene: {SCENE}
+      %(options)s
+charts: [c.yaml]
+"""
+GREET = """
+statechart: c
+initial: a
+states:
+  a:
+    enter: [{publish: {topic: robot_action, message: {mode: greet}}}]
+"""
+
+
+@pytest.fixture
+def blinky(tmp_path, monkeypatch):
+    """A backend installed at run time: a distribution with a rosa.robot_backends entry point."""
+    site = tmp_path / "site"
+    write(site, "blinky_backend.py", BACKEND)
+    dist = site / "blinky-1.0.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: blinky\nVersion: 1.0\n")
+    (dist / "entry_points.txt").write_text("[rosa.robot_backends]\nblinky = blinky_backend:BACKEND\n")
+    monkeypatch.syspath_prepend(str(site))
+    write(tmp_path, "c.yaml", GREET)
+    yield lambda backend, options: write(tmp_path, "ws.yaml", ROBOT_WS % {
+        "backend": backend, "options": options})
+    sys.modules.pop("blinky_backend", None)
+
+
+def test_a_robot_backend_installed_by_a_third_party_runs_with_its_own_options(blinky):
+    engine, rec, clock = engine_for(blinky("blinky", "blinky: {blinks: 3}"))
+    engine.start()
+    step(engine, clock, 0.2)
+    robot = engine.host.plugins["robot"]
+    assert robot.backend.name == "blinky" and robot.backend.done == ["greet x3"]
+    assert engine.runtime.blackboard["robot_state"].state == "ready"
+    engine.stop()
+
+
+@pytest.mark.parametrize("backend, options, says", [
+    ("mujco", "", "config.backend: expected one of blinky, dryrun, mujoco, rtde, got 'mujco' "
+                  "(did you mean 'mujoco'?)"),
+    ("blinky", "blinky: {blinks: 3, blink: 3}",
+     "config.blinky.blink: unknown key 'blink' (did you mean 'blinks'?)"),
+    ("blinky", "", "the blinky backend needs 'blinky: {blinks: ...}'"),
+])
+def test_a_robot_backend_config_error_names_the_file_and_the_installed_backends(
+        blinky, backend, options, says):
+    ws = blinky(backend, options)
+    with pytest.raises(ConfigError) as info:
+        load_workstation(ws, SimClock())
+    assert str(info.value).startswith(f"{ws}:")
+    assert says in str(info.value)

@@ -1,6 +1,7 @@
 """The robot module as an engine plugin: ``robot_action`` in, ``robot_state`` and ``cube`` out.
 
-Config picks the backend (``dryrun``, ``mujoco`` or ``rtde``) and the scene file it works in.
+Config picks the backend (``dryrun``, ``mujoco``, ``rtde`` or one a package installs in
+the entry-point group ``rosa.robot_backends``, :mod:`.backends`) and the scene file it works in.
 After each finished action the cube it handled is reported on ``cube`` with its new
 position, as the paper's Robot Module reports to the Scene Module; the backend is stepped on
 every tick with the workstation clock, so a simulated arm moves on simulated time.
@@ -17,9 +18,10 @@ from rosa.engine.messages import IN_GRIPPER, WITH_USER, CubeMessage, RobotAction
 
 from ..scene.scenefile import load_scene_file
 from .backend import HANDOVER, Progress
+from .backends import ENTRY_POINT_GROUP, BackendSpec, backend_spec, installed_backends
 from .queue import RobotQueue
 
-BACKENDS = ("dryrun", "mujoco", "rtde")
+DEFAULT_BACKEND = "mujoco"
 
 
 class RobotPlugin:
@@ -28,22 +30,26 @@ class RobotPlugin:
         self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.queue: RobotQueue | None = None
         self.backend: Any = None
+        self.backends: dict[str, BackendSpec | str] | None = None   # installed, once looked up
+
+    def _backends(self) -> dict[str, BackendSpec | str]:
+        if self.backends is None:
+            self.backends = installed_backends()
+        return self.backends
 
     @hookimpl
     def rosa_config_schema(self) -> dict:
+        # each installed backend's options under its name, with the schema it gives
+        options = {name: spec.schema if isinstance(spec, BackendSpec) else {"type": "object"}
+                   for name, spec in self._backends().items()}
         return {
             "type": "object", "additionalProperties": False, "required": ["scene"],
             "properties": {
-                "backend": {"enum": list(BACKENDS), "description": "default mujoco"},
+                "backend": {"enum": sorted(options),
+                            "description": f"an installed robot backend ({ENTRY_POINT_GROUP}); "
+                                           f"default {DEFAULT_BACKEND}"},
                 "scene": {"type": "string", "description": "scene file: grid, robot base, cubes"},
-                "dryrun": {"type": "object", "additionalProperties": False,
-                           "properties": {"duration": {"type": "number", "minimum": 0}}},
-                "mujoco": {"type": "object", "additionalProperties": False,
-                           "properties": {"speed": {"type": "number", "exclusiveMinimum": 0,
-                                                    "maximum": 1},
-                                          "viewer": {"type": "boolean"}}},
-                "rtde": {"type": "object", "additionalProperties": False, "required": ["host"],
-                         "properties": {"host": {"type": "string"}}},
+                **options,
             },
         }
 
@@ -54,8 +60,11 @@ class RobotPlugin:
         self.scene_path = context.path(config["scene"])
         if not self.scene_path.exists():
             raise PluginError(f"scene file not found: {self.scene_path}")
-        if config.get("backend") == "rtde" and "rtde" not in config:
-            raise PluginError("the rtde backend needs 'rtde: {host: ADDRESS}'")
+        kind = config.get("backend", DEFAULT_BACKEND)
+        required = backend_spec(kind, self._backends()).schema.get("required")
+        if required and kind not in config:
+            raise PluginError(f"the {kind} backend needs '{kind}: {{"
+                              + ", ".join(f"{key}: ..." for key in required) + "}'")
         self.scene = load_scene_file(self.scene_path)
         self.grid = self.scene.grid
         # where each cube (by id) should be after the actions done so far, to compare with
@@ -67,20 +76,9 @@ class RobotPlugin:
         return {"cube": CubeMessage}
 
     def _make_backend(self) -> Any:
-        kind = self.config.get("backend", "mujoco")
+        kind = self.config.get("backend", DEFAULT_BACKEND)
         options = dict(self.config.get(kind) or {})
-        if kind == "dryrun":
-            from .dryrun import DryRunBackend
-            return DryRunBackend(**options)
-        if kind == "mujoco":
-            try:
-                from .mujoco.backend import MujocoBackend
-            except ImportError as exc:
-                raise PluginError(f"the mujoco backend needs the 'robot' extra "
-                                  f"(pip install 'rosa-engine[robot]'): {exc}") from None
-            return MujocoBackend(self.scene_path, **options)
-        from .rtde import RtdeBackend
-        return RtdeBackend(self.scene_path, **options)
+        return backend_spec(kind, self._backends()).make(self.scene_path, options)
 
     @hookimpl
     def rosa_start(self, context: PluginContext) -> None:
