@@ -4,8 +4,9 @@ Both are listeners on the one trace stream, registered by the caller
 (``engine.runtime.trace.listen(view)``); :class:`LiveView` also reads the engine's public
 state when it redraws (``states()``, ``trees``, blackboard, ``host.status``, clock).  The
 engine does not know a view exists.  In 80x24 the live view shows each chart's state, each
-tree's node statuses, the session, the robot, the scene as a grid of cubes, plugin status
-and panels, the last reload error and the event log.  :class:`LineView` prints a line per
+tree's node statuses, the session, plugin status, the plugins' panels (``rosa_trace_panels``:
+the cube plugin draws the table, the robot plugin its queue), the last reload error and the
+event log.  :class:`LineView` prints a line per
 interesting event (``  4.300 session  listening -> understood  (intent)``); high-rate events
 (messages, blackboard writes, tree statuses, internal transitions such as the attention
 refresh) are left out of both logs, whose effect the live panels show.
@@ -14,7 +15,7 @@ refresh) are left out of both logs, whose effect the live panels show.
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -29,19 +30,15 @@ from rich.text import Text
 from .trace import TraceEvent
 
 MODES = ("auto", "rich", "lines", "none")
-GRID_CELLS = (24, 16)   # the table grid shown at least, in 2.5 cm cells (x, y)
-GRID_CHARS = (28, 8)    # the most characters the scene grid may take (columns, rows)
-LEFT_WIDTH = 41         # the session column; trees and panels take the rest
+LEFT_WIDTH = 41         # the session column; trees take the rest, panels the shorter one
 LABEL = 10              # width of the labels in the session column
-PANEL_ROWS = 6          # the most rows a plugin panel may take
+PANEL_ROWS = 10         # the most rows a plugin panel may take
 ALERT_ROWS = 4          # the most rows plugin failures and the reload error may take
 SHOWN_ACTIONS = frozenset({"say", "screen", "publish"})
 GLYPHS = {Status.SUCCESS: ("✓", "green"), Status.FAILURE: ("✗", "red"),
           Status.RUNNING: ("▶", "yellow"), Status.INVALID: ("·", "dim")}
-CUBE_STYLES = {"black": "bold white on black", "white": "black on white"}
-ROBOT_STYLES = {"ready": "green", "busy": "yellow", "error": "bold red"}
 SESSION_KEYS = (("attention", "attention"), ("heard", "utterance"), ("intent", "intent"),
-                ("spot", "spot"), ("selection", "selection"), ("robot", "robot_state"))
+                ("spot", "spot"), ("selection", "selection"))
 
 
 def _line(*parts: str | Text | tuple[str, str]) -> Text:
@@ -140,53 +137,6 @@ def _reload_message(e: TraceEvent) -> str:
     return message if Path(e.source).name in message else f"{e.source}: {message}"
 
 
-# -- the scene --------------------------------------------------------------------------
-
-def _cube(raw: Any) -> tuple[str, Any, tuple[int, int, int]] | None:
-    """Letter, colour and grid position of a CubeMessage or a dict; None when not placed."""
-    get = raw.get if isinstance(raw, Mapping) else lambda k: getattr(raw, k, None)
-    try:
-        x, y, z = (int(v) for v in get("position"))
-    except (TypeError, ValueError):     # no position, or "spot"
-        return None
-    return str(get("letter") or "?")[:1], get("color"), (x, y, z)
-
-
-def scene_grid(cubes: Iterable[Any], chars: tuple[int, int] = GRID_CHARS
-               ) -> tuple[list[Text], list[Text], list[Text]]:
-    """The table as character rows (top row first), and the cubes in the gripper and with
-    the user.  A 5 cm cube spans 2x2 cells from its lower-left cell; the top of a stack is
-    drawn, with its level beside the letter."""
-    placed, gripper, user = [], [], []
-    for raw in cubes:
-        if (cube := _cube(raw)) is None:
-            continue
-        letter, color, (x, y, z) = cube
-        style = CUBE_STYLES.get(color or "", "reverse")
-        if z < 0:
-            gripper.append(Text(letter, style))
-        elif z >= 99:
-            user.append(Text(letter, style))
-        else:
-            placed.append((z, x, y, letter, style))
-    cols = max([GRID_CELLS[0]] + [x + 2 for _, x, _, _, _ in placed])
-    rows = max([GRID_CELLS[1]] + [y + 2 for _, _, y, _, _ in placed])
-    sx, sy = -(-cols // chars[0]), -(-rows // chars[1])       # cells per character
-    w, h = -(-cols // sx), -(-rows // sy)
-    grid: list[list[tuple[str, str]]] = [[("·", "dim")] * w for _ in range(h)]
-    for z, x, y, letter, style in sorted(placed, key=lambda c: c[0]):   # the top cube last
-        cx, cy = x // sx, y // sy
-        for gy in range(max(cy, 0), min((y + 1) // sy + 1, h)):
-            for gx in range(max(cx, 0), min((x + 1) // sx + 1, w)):
-                char = " "
-                if (gx, gy) == (cx, cy):
-                    char = letter
-                elif gy == cy and gx == cx + 1 and z > 1:
-                    char = str(z) if z < 10 else "+"
-                grid[gy][gx] = (char, style)
-    return [_line(*row) for row in reversed(grid)], gripper, user
-
-
 # -- the views --------------------------------------------------------------------------
 
 class _TraceView:
@@ -258,7 +208,10 @@ class LiveView(_TraceView):
         """Everything, laid out to the console's size (80x24 at least is readable)."""
         width, height = self.console.size
         left = self._safe(self._session)
-        right = self._safe(lambda: self._trees() + self._panels(width - LEFT_WIDTH))
+        right = self._safe(self._trees)
+        for panel in self._safe(self._panels):   # each in the column that is shorter so far
+            column, room = (right, width - LEFT_WIDTH) if len(right) <= len(left) else (left, LEFT_WIDTH - 1)
+            column += panel(room) if callable(panel) else [panel]
         alerts = self._safe(self._alerts)
         alert_rows = min(ALERT_ROWS, len(self.console.render_lines(
             Group(*alerts), self.console.options.update_width(width)))) if alerts else 0
@@ -308,7 +261,7 @@ class LiveView(_TraceView):
         for name, status in sorted(e.host.status.items(), key=lambda item: item[1] == "ok"):
             plugins.append(f"{name} ")
             plugins.append(*(("✓ ", "green") if status == "ok" else ("✗ ", "bold red")))
-        return [*lines, plugins, *_scene(bb.get("scene"))]
+        return [*lines, plugins]
 
     def _trees(self) -> list[Text]:
         lines = []
@@ -328,18 +281,25 @@ class LiveView(_TraceView):
                 stack.extend((c, depth + 1) for c in reversed(node.children))
         return lines
 
-    def _panels(self, width: int) -> list[Any]:
-        out: list[Any] = []
+    def _panels(self) -> list[Callable[[int], list[Text]]]:
+        """The plugins' panels (``rosa_trace_panels``: the scene, the robot, ...), each a
+        function of the width it gets giving its lines, the title first."""
+        out = []
         for plugin, panels in self.engine.host.call_each("rosa_trace_panels"):
             for title, make in (panels.items() if isinstance(panels, Mapping) else ()):
-                out.append(_line((str(title), "bold"), (f"  {plugin}", "dim")))
-                try:    # rendered here, so that a panel that raises cannot break the frame
-                    lines = self.console.render_lines(
-                        make(), self.console.options.update_width(max(10, width)), pad=False)
-                    out += [_line(*((seg.text, seg.style or "") for seg in line if not seg.control))
-                            for line in lines[:PANEL_ROWS]]
-                except Exception as exc:
-                    out.append(Text(f"panel failed: {type(exc).__name__}: {exc}", style="red"))
+                out.append(lambda width, title=title, make=make, plugin=plugin:
+                           self._panel(str(title), plugin, make, width))
+        return out
+
+    def _panel(self, title: str, plugin: str, make: Callable[[], Any], width: int) -> list[Text]:
+        out = [_line((title, "bold"), (f"  {plugin}", "dim"))]
+        try:    # rendered here, so that a panel that raises cannot break the frame
+            lines = self.console.render_lines(
+                make(), self.console.options.update_width(max(10, width)), pad=False)
+            out += [_line(*((seg.text, seg.style or "") for seg in line if not seg.control))
+                    for line in lines[:PANEL_ROWS]]
+        except Exception as exc:
+            out.append(Text(f"panel failed: {type(exc).__name__}: {exc}", style="red"))
         return out
 
     def _alerts(self) -> list[Text]:
@@ -349,21 +309,6 @@ class LiveView(_TraceView):
             lines.append(Text.assemble(("✗ reload failed: ", "bold red"),
                                        (self._reload_error, "red")))
         return lines
-
-
-def _scene(scene: Any) -> list[Text]:
-    """The grid with its labels beside it: the cubes in the gripper and with the user."""
-    if scene is None:
-        return [_line(("scene".ljust(LABEL), "dim"), ("no scene", "dim"))]
-    grid, gripper, user = scene_grid(scene)
-    labels = [Text("scene", "dim")] + [Text()] * max(0, len(grid) - 3) + [
-        Text("gripper ", "dim") + Text(" ").join(gripper), Text("user ", "dim") + Text(" ").join(user)]
-    rows = max(len(grid), len(labels))
-    labels, grid = labels + [Text()] * (rows - len(labels)), grid + [Text()] * (rows - len(grid))
-    for i, label in enumerate(labels):
-        labels[i] = label.copy()
-        labels[i].truncate(LABEL, pad=True)
-    return [_line(label, row) for label, row in zip(labels, grid)]
 
 
 def _user(bb: Mapping[str, Any]) -> str:
@@ -393,20 +338,7 @@ def _shown(key: str, v: Any, now: float) -> Text | str:
     if key in ("spot", "selection"):
         dwell = f"  dwell {v.dwell:.0%}" if key == "spot" else ""
         return _line(f"cell {v.cell[0]},{v.cell[1]}{dwell}", (_age(v.timestamp, now), "dim"))
-    return _robot(v) if key == "robot_state" else _compact(v)
-
-
-def _robot(r: Any) -> Text:
-    text = _line((r.state, ROBOT_STYLES.get(r.state, "")))
-    if r.current is not None:
-        pos = r.current.position
-        where = "" if pos is None else " (" + ",".join(f"{v:g}" for v in pos) + ")"
-        text.append(f" {r.current.mode}{where}")
-    if r.queue:
-        text.append(", then " + ", ".join(a.mode for a in r.queue), "dim")
-    if r.message:
-        text.append(f"  {r.message}", "red" if r.state == "error" else "dim")
-    return text
+    return _compact(v)
 
 
 def make_view(engine: Any, mode: str, console: Console | None = None,

@@ -13,8 +13,9 @@ from rosa.engine.hookspecs import hookimpl
 from rosa.engine.loop import Engine
 from rosa.engine.messages import CubeMessage, RobotAction, RobotState
 from rosa.engine.scenario import Player, load_scenario, run_scenario, scenario_overrides
-from rosa.engine.view import LineView, LiveView, make_view, scene_grid
+from rosa.engine.view import LineView, LiveView, make_view
 from rosa.engine.workstation import load_workstation
+from rosa.plugins.cubes.panel import scene_grid
 
 ROOT = Path(__file__).resolve().parent.parent
 WS1 = ROOT / "workstations" / "ws1.yaml"
@@ -133,8 +134,9 @@ def test_scene_grid_draws_cubes_stacks_gripper_and_user():
         queue=(RobotAction(mode="give"),)))
     view = listening(LiveView(engine, small_console()))
     text = screen(view)
-    assert "robot     busy pick (10,6,2), then give" in text
-    assert "gripper D" in text and "user E" in text
+    # the robot and cube plugins' panels (rosa_trace_panels): the engine knows neither
+    assert "robot  robot" in text and "mujoco busy pick (10,6,2), then give" in text
+    assert "table  cubes" in text and "gripper D" in text and "user E" in text
     rows, gripper, user = scene_grid(bb["scene"])
     assert len(rows) == 8 and all(len(r.plain) == 24 for r in rows)
     assert rows[-1].plain.startswith("A ")            # lower-left cell, bottom row

@@ -81,6 +81,12 @@ class CubesPlugin:
         if idle and not self.in_flight:
             self.planned = self.scene.copy()   # nothing pending: plan from what is real
 
+    @hookimpl
+    def rosa_trace_panels(self) -> dict[str, Any]:
+        from .panel import table_panel
+
+        return {"table": lambda: table_panel(self.context.blackboard.get("scene"))}
+
     def submit(self, action: CubeAction) -> bool:
         """Check ``action``; queue its robot actions or publish the refusal."""
         try:

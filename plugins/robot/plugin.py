@@ -181,13 +181,8 @@ class RobotPlugin:
 
     @hookimpl
     def rosa_trace_panels(self) -> dict[str, Any]:
-        def panel() -> str:
-            q = self.queue
-            if q is None:
-                return "not started"
-            lines = [f"{self.backend.name}: {q.state}" + (f" — {q.message}" if q.message else "")]
-            if q.current is not None:
-                lines.append(f"now: {q.current.mode} {q.detail}")
-            lines += [f"next: {a.mode} {a.position or ''}" for a in list(q.pending)[:3]]
-            return "\n".join(lines)
-        return {"robot": panel}
+        from .panel import robot_panel
+
+        return {"robot": lambda: robot_panel(
+            self.config.get("backend", DEFAULT_BACKEND), self.context.blackboard.get("robot_state"),
+            self.queue.detail if self.queue is not None else "")}
