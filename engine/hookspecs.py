@@ -8,23 +8,34 @@ instance and nothing is process-global.  Implementations are marked with
 
 The engine calls each plugin's implementation on its own: a plugin that raises is reported
 in the trace, marked failed and skipped from then on, and the workstation goes on.  The
-hooks of the running loop (start, message, tick, stop, emergency stop) run within a
-watchdog budget (the workstation's ``watchdog:``); a plugin over it is marked failed too.
+hooks of the running loop (start, message, tick, stop, emergency stop) and the functions
+:func:`rosa_subscriptions` names run within a watchdog budget (the workstation's
+``watchdog:``); a plugin over it is marked failed too.  So pluggy's calling conventions
+(``wrapper``/``hookwrapper``, ``tryfirst``/``trylast``) do not apply, and a plugin marked
+with one is refused when it is loaded; no hook is ``firstresult``.
+
+``context`` is a :class:`PluginContext`: what a plugin may use of the workstation.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import pluggy
+
+if TYPE_CHECKING:
+    from .blackboard import Blackboard
+    from .bus import Bus
+    from .clock import Clock
 
 PROJECT = "rosa"
 hookspec = pluggy.HookspecMarker(PROJECT)
 hookimpl = pluggy.HookimplMarker(PROJECT)
 
 
+@runtime_checkable
 class PluginContext(Protocol):
     """What a plugin is handed in :func:`rosa_configure` and :func:`rosa_start`: its view of
     the workstation.  The engine implements it in ``rosa.engine.plugins``; a
@@ -33,11 +44,11 @@ class PluginContext(Protocol):
     name: str                     # the plugin's name in the workstation file
 
     @property
-    def bus(self) -> Any: ...
+    def bus(self) -> Bus: ...
     @property
-    def clock(self) -> Any: ...             # ``now() -> float``, in seconds
+    def clock(self) -> Clock: ...           # ``now() -> float``, in seconds
     @property
-    def blackboard(self) -> Any: ...
+    def blackboard(self) -> Blackboard: ...
 
     @property
     def simulated(self) -> bool:

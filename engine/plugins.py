@@ -276,16 +276,16 @@ class PluginHost:
                         raise PluginError(f"plugin '{name}': rosa_subscriptions gives "
                                           f"{type(fn).__name__} for topic '{topic}', not a "
                                           f"function of the message")
-                    bus.subscribe(topic, self._deliverer(name, fn))
+                    bus.subscribe(topic, self._deliverer(name, fn, topic))
             else:
                 for topic in result or ():
-                    bus.subscribe(topic, self._deliverer(name, None))
+                    bus.subscribe(topic, self._deliverer(name, None, topic))
 
-    def _deliverer(self, name: str, fn: Callable[[Any], None] | None):
+    def _deliverer(self, name: str, fn: Callable[[Any], None] | None, topic: str):
         """A bus subscriber that hands messages to ``fn`` of plugin ``name`` (None: to its
         ``rosa_message``), on the watchdog's worker as the hook itself."""
         impls = list(self._impls("rosa_message", only=name)) if fn is None else []
-        where = None if fn is None else f"rosa_subscriptions ({getattr(fn, '__name__', fn)})"
+        where = None if fn is None else f"rosa_subscriptions ({topic}: {getattr(fn, '__name__', fn)})"
 
         def deliver(topic: str, message: Any) -> None:
             if name in self.failed:

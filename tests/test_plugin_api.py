@@ -7,6 +7,7 @@ import sys
 
 import pytest
 from helpers import REPO, engine_for, step, write
+from rosa.engine import PluginContext
 from rosa.engine.clock import SimClock
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say
@@ -97,12 +98,12 @@ def test_per_topic_subscribers_hear_their_topic_and_fail_alone_under_the_watchdo
     ears, broken, slow = (engine.host.plugins[n] for n in ("ears", "broken", "slow"))
     assert ears.heard == ["hello", "again"]
     assert engine.host.status["ears"] == "ok"
-    assert engine.host.status["broken"] == ("failed in rosa_subscriptions (on_say): "
+    assert engine.host.status["broken"] == ("failed in rosa_subscriptions (say: on_say): "
                                             "RuntimeError: cannot hear hello")
     assert broken.heard == ["hello"]                     # not called once it failed
-    assert engine.host.status["slow"] == ("failed in rosa_subscriptions (on_say): "
-                                          "rosa_subscriptions (on_say) took more than 0.2 s")
-    assert any("emergency stop: plugin 'slow' did not return from rosa_subscriptions (on_say)"
+    assert engine.host.status["slow"] == ("failed in rosa_subscriptions (say: on_say): "
+                                          "rosa_subscriptions (say: on_say) took more than 0.2 s")
+    assert any("emergency stop: plugin 'slow' did not return from rosa_subscriptions (say: on_say)"
                in e.data["message"] for e in rec.of("error", "engine"))
     engine.stop()
 
@@ -111,7 +112,9 @@ def test_the_context_says_the_clock_is_simulated_and_reports_to_the_trace(tmp_pa
     plugins()
     engine, rec, clock = engine_for(write(tmp_path, "ws.yaml", WS))
     engine.start()
-    assert engine.host.plugins["ears"].simulated is True
+    ears = engine.host.plugins["ears"]
+    assert isinstance(ears.context, PluginContext)     # the engine's has all it promises
+    assert ears.simulated is True
     assert [e.data["message"] for e in rec.of("error", "plugin:ears")] == [
         "camera lost once; retrying"]
     assert [e.data for e in rec.of("pointing", "plugin:ears")] == [{"cell": [3, 4]}]
