@@ -271,6 +271,10 @@ class PluginHost:
         ``rosa_message``; either way through :meth:`_run`, so the watchdog covers them."""
         for name, result in self.call_each("rosa_subscriptions"):
             if isinstance(result, Mapping):
+                if self.implements(name, "rosa_message"):
+                    raise PluginError(f"plugin '{name}': rosa_message would never run, since "
+                                      f"rosa_subscriptions gives a function per topic; hand "
+                                      f"its work to those functions, or return a list of topics")
                 for topic, fn in result.items():
                     if not callable(fn):
                         raise PluginError(f"plugin '{name}': rosa_subscriptions gives "

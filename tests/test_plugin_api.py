@@ -9,7 +9,8 @@ import pytest
 from helpers import REPO, engine_for, step, write
 from rosa.engine import PluginContext
 from rosa.engine.clock import SimClock
-from rosa.engine.errors import ConfigError
+from rosa.engine.errors import ConfigError, PluginError
+from rosa.engine.loop import Engine
 from rosa.engine.messages import Say
 from rosa.engine.workstation import load_workstation
 
@@ -53,6 +54,12 @@ class Listener:
             raise RuntimeError("cannot hear " + message.text)
         if len(self.heard) == 1:
             time.sleep(self.config.get("seconds", 0))
+
+
+class Both(Listener):
+    @hookimpl
+    def rosa_message(self, topic, message):
+        self.heard.append(message.text)
 
 
 class Wrapped:
@@ -224,3 +231,12 @@ def test_a_robot_backend_config_error_names_the_file_and_the_installed_backends(
         load_workstation(ws, SimClock())
     assert str(info.value).startswith(f"{ws}:")
     assert says in str(info.value)
+
+
+def test_rosa_message_beside_per_topic_subscribers_is_refused_not_left_silent(tmp_path, plugins):
+    plugins()
+    loaded = load_workstation(write(tmp_path, "ws.yaml", "workstation: w\nplugins:\n"
+                                    "  - use: api_plugins:Both\n"), SimClock())
+    with pytest.raises(PluginError, match="plugin 'both': rosa_message would never run, since "
+                                          "rosa_subscriptions gives a function per topic"):
+        Engine(loaded)
