@@ -57,9 +57,10 @@ def backend_spec(name: str, installed: dict[str, BackendSpec | str]) -> BackendS
     """The spec of backend ``name``, or a PluginError listing the installed backends."""
     spec = installed.get(name)
     if spec is None:
-        raise PluginError(f"unknown robot backend '{name}'; installed robot backends: "
-                          f"{', '.join(sorted(installed)) or 'none'} (entry points "
-                          f"'{ENTRY_POINT_GROUP}')")
+        listing = ", ".join(sorted(installed)) or ("none: is rosa-engine installed, with its "
+                                                   "entry points? (./setup.sh)")
+        raise PluginError(f"unknown robot backend '{name}'; installed robot backends "
+                          f"('{ENTRY_POINT_GROUP}'): {listing}")
     if isinstance(spec, str):
         raise PluginError(f"the robot backend '{name}' {spec}")
     return spec

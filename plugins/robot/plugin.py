@@ -45,7 +45,7 @@ class RobotPlugin:
         return {
             "type": "object", "additionalProperties": False, "required": ["scene"],
             "properties": {
-                "backend": {"enum": sorted(options),
+                "backend": {**({"enum": sorted(options)} if options else {"type": "string"}),
                             "description": f"an installed robot backend ({ENTRY_POINT_GROUP}); "
                                            f"default {DEFAULT_BACKEND}"},
                 "scene": {"type": "string", "description": "scene file: grid, robot base, cubes"},
