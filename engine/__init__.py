@@ -15,6 +15,6 @@ if not __name__.startswith("rosa."):
 
 __version__ = "0.1.0"
 
-from .hookspecs import hookimpl  # noqa: E402  (the marker plugins decorate with)
+from .hookspecs import PluginContext, Subscriber, hookimpl  # noqa: E402  (what plugins import)
 
-__all__ = ["hookimpl", "__version__"]
+__all__ = ["PluginContext", "Subscriber", "hookimpl", "__version__"]
