@@ -125,8 +125,10 @@ class Watchdog:
         try:
             while True:
                 with job.lock:
-                    n = len(job.out)
-                    left = job.started + budgets[min(n, len(calls) - 1)] - time.monotonic()
+                    n = min(len(job.out), len(calls) - 1)
+                    left = job.started + budgets[n] - time.monotonic()
+                # a later call may start meanwhile with a shorter budget: wake up in time for it
+                left = min([left, *budgets[n + 1:]])
                 if job.done.acquire(timeout=max(left, 0.0)):
                     return job.out
                 with job.lock:

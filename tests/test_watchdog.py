@@ -163,3 +163,14 @@ def test_ctrl_c_ends_the_run_cleanly(tmp_path, monkeypatch, capsys):
     assert code == 130
     assert "interrupted (Ctrl-C)" in err
     assert 5.0 <= trace[-1]["t"] < 5.1
+
+
+def test_a_plugin_after_one_with_a_long_budget_is_still_held_to_its_own(tmp_path):
+    """The robot asks for a long budget on a simulated clock and ticks first; the sleeper
+    after it must still be caught at the workstation's 0.2 s."""
+    write(tmp_path, "c.yaml", CHART)
+    engine, rec, clock = engine_for(write(tmp_path, "ws.yaml", BLOCKING % {"in": "tick"}))
+    assert engine.host.own_budgets.get("robot", 0) > 1
+    engine.run(until=0.5, stop=False)
+    assert [f.data["message"] for f in rec.of("plugin", "sleeper")] == ["rosa_tick took more than 0.2 s"]
+    engine.stop()
