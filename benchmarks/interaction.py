@@ -20,8 +20,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import report  # noqa: E402
-from report import command, machine, progress, revision, verdict  # noqa: E402
+import harness  # noqa: E402
+from harness import command, machine, progress, revision, verdict  # noqa: E402
 from rosa.engine.clock import SimClock  # noqa: E402
 from rosa.engine.loop import Engine  # noqa: E402
 from rosa.engine.scenario import load_scenario, run_scenario, scenario_overrides  # noqa: E402
@@ -93,7 +93,7 @@ def run_one(name: str) -> dict:
             "latencies": watch.latencies}
 
 
-def rows(r: dict) -> list[report.Row]:
+def rows(r: dict) -> list[harness.Row]:
     out = []
     for s in r["scenarios"]:
         lat = s["latencies"]
@@ -139,8 +139,8 @@ def main(argv: list[str] | None = None) -> int:
          "machine": machine("mujoco", "py_trees", "transitions"), "command": command(),
          "revision": revision()}
     table, extra = rows(r), notes(r)
-    print(report.markdown_report(r, table, extra) if args.markdown
-          else report.text_report("interaction", r, table, extra))
+    print(harness.markdown_report(r, table, extra) if args.markdown
+          else harness.text_report("interaction", r, table, extra))
     return 0
 
 

@@ -38,9 +38,9 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import harness  # noqa: E402
 import numpy as np
-import report  # noqa: E402
-from report import command, machine, progress, revision, verdict  # noqa: E402
+from harness import command, machine, progress, revision, verdict  # noqa: E402
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -217,11 +217,11 @@ def notes(r: dict) -> list[str]:
 
 
 def text_report(r: dict) -> str:
-    return report.text_report("robot_sim", r, rows(r), notes(r))
+    return harness.text_report("robot_sim", r, rows(r), notes(r))
 
 
 def markdown_report(r: dict) -> str:
-    return report.markdown_report(r, rows(r), notes(r))
+    return harness.markdown_report(r, rows(r), notes(r))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from report import command, machine, progress, revision  # noqa: E402
+from harness import command, machine, progress, revision  # noqa: E402
 from rosa.plugins.speech.adapt import Enrolment, Learner, Voice, prompts  # noqa: E402
 from rosa.plugins.speech.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402

@@ -20,7 +20,7 @@ FIGURES = (
     "Engine.tick, signed in",            # 1b
     "trace off",
     "trace on",
-    "fusion tree",                       # 2: the tree ws1 ticks while understood
+    "synthetic tree",                    # 2: fixed shape, built both ways
     "bare py_trees",
     "share of one core",                 # 3
     "statechart events/s",               # 4
@@ -46,6 +46,7 @@ def test_quick_run_prints_every_figure():
 
 
 def load_script():
+    sys.path.insert(0, str(SCRIPT.parent))   # as the script does: it imports the harness
     spec = importlib.util.spec_from_file_location("engine_tick", SCRIPT)
     module = importlib.util.module_from_spec(spec)
     sys.modules["engine_tick"] = module  # dataclasses look their module up there
@@ -66,7 +67,7 @@ def test_markdown_block_marks_a_missed_target():
         "chart": {"fired": 1000.0, "ignored": 5000.0},
         "bus": 100_000.0,
     }
-    text = bench.markdown_report(r)
+    text = bench.harness.markdown_report(r, bench.rows(r), bench.notes(r))
     assert "| figure | measured | target | result |" in text
     for figure in FIGURES:
         assert figure in text
@@ -75,3 +76,18 @@ def test_markdown_block_marks_a_missed_target():
     assert rows["2 "].endswith("MISS |")    # 2.0x > 1.5x
     assert rows["3 "].endswith("MISS |")    # 3 % > 2 %
     assert rows["5 "].endswith("MISS |")    # 100,000/s < 200,000/s
+
+
+def test_write_replaces_the_latest_run_and_keeps_the_prose(tmp_path):
+    harness = load_script().harness
+    results = tmp_path / "RESULTS.md"
+    results.write_text("# Benchmark results\n\n## engine_tick\n\nWhat it measures.\n\n"
+                       "<!-- engine_tick: latest run -->\nold figures\n<!-- engine_tick: end -->\n\n"
+                       "Reading the figures.\n\n## robot_sim\n\nIts own.\n")
+    harness.write_results("engine_tick", "new figures", results)
+    harness.write_results("interaction", "first figures", results)
+    text = results.read_text()
+    assert "old figures" not in text and "new figures" in text
+    assert "What it measures." in text and "Reading the figures." in text and "Its own." in text
+    assert text.rstrip().endswith("first figures\n<!-- interaction: end -->")
+    assert text.index("## robot_sim") < text.index("## interaction")
