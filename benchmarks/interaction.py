@@ -16,12 +16,11 @@ import argparse
 import statistics
 import sys
 import time
-from datetime import UTC, datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import harness  # noqa: E402
-from harness import command, machine, progress, revision, verdict  # noqa: E402
+from harness import progress, verdict  # noqa: E402
 from rosa.engine.clock import SimClock  # noqa: E402
 from rosa.engine.loop import Engine  # noqa: E402
 from rosa.engine.scenario import load_scenario, run_scenario, scenario_overrides  # noqa: E402
@@ -129,18 +128,14 @@ def notes(r: dict) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--markdown", action="store_true", help="print a markdown block")
+    harness.main_options(parser)
     args = parser.parse_args(argv)
     results = []
     for name in SCENARIOS:
         progress(f"{name} ...")
         results.append(run_one(name))
-    r = {"scenarios": results, "date": datetime.now(UTC).strftime("%a %b %d %H:%M:%S UTC %Y"),
-         "machine": machine("mujoco", "py_trees", "transitions"), "command": command(),
-         "revision": revision()}
-    table, extra = rows(r), notes(r)
-    print(harness.markdown_report(r, table, extra) if args.markdown
-          else harness.text_report("interaction", r, table, extra))
+    r = harness.stamp({"scenarios": results}, "mujoco", "py_trees", "transitions")
+    harness.publish("interaction", args, r, rows(r), notes(r))
     return 0
 
 

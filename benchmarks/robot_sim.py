@@ -34,13 +34,12 @@ import os
 import statistics
 import sys
 import time
-from datetime import UTC, datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import harness  # noqa: E402
 import numpy as np
-from harness import command, machine, progress, revision, verdict  # noqa: E402
+from harness import progress, verdict  # noqa: E402
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -216,19 +215,11 @@ def notes(r: dict) -> list[str]:
     return out
 
 
-def text_report(r: dict) -> str:
-    return harness.text_report("robot_sim", r, rows(r), notes(r))
-
-
-def markdown_report(r: dict) -> str:
-    return harness.markdown_report(r, rows(r), notes(r))
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="one pyramid run, one pick-place")
     parser.add_argument("--runs", type=int, default=3, help="pyramid runs (default 3)")
-    parser.add_argument("--markdown", action="store_true", help="print a markdown block")
+    harness.main_options(parser)
     parser.add_argument("--no-pictures", action="store_true", help="do not write docs/*.png")
     args = parser.parse_args(argv)
     try:
@@ -251,9 +242,8 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     r["min_radius"] = ArmIK.__dataclass_fields__["min_radius"].default
     r["elapsed"] = time.perf_counter() - started
-    r["date"] = datetime.now(UTC).strftime("%a %b %d %H:%M:%S UTC %Y")
-    r["machine"], r["command"], r["revision"] = machine("mujoco", "numpy"), command(), revision()
-    print(markdown_report(r) if args.markdown else text_report(r))
+    harness.stamp(r, "mujoco", "numpy")
+    harness.publish("robot_sim", args, r, rows(r), notes(r))
     return 0
 
 
