@@ -71,6 +71,7 @@ def test_no_to_a_confirmation_does_nothing(tmp_path):
     assert "OK, I will not do that." in said
 
 
+@pytest.mark.slow
 def test_a_question_times_out_with_bounded_retries_then_gives_up(tmp_path):
     steps = WAKE.format(t="3s") + intent("4s", "pick_place_spot", "put the black a there",
                                          source={"letter": "A", "color": "black"},
@@ -82,6 +83,7 @@ def test_a_question_times_out_with_bounded_retries_then_gives_up(tmp_path):
     assert said[-1] == "I will stop waiting. Tell me again when you are ready."
 
 
+@pytest.mark.slow
 def test_a_pointed_answer_completes_the_pending_command(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick_place_spot", "put the black a there",
                                           source={"letter": "A", "color": "black"},
@@ -91,6 +93,7 @@ def test_a_pointed_answer_completes_the_pending_command(tmp_path):
                           "  - {expr: \"cube_position('A', 'black') == [20, 18, 1]\"}\n")
 
 
+@pytest.mark.slow
 def test_stop_aborts_the_robot_mid_move(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick_give", "give me the black t",
                                           source={"letter": "T", "color": "black"},
@@ -104,6 +107,7 @@ def test_stop_aborts_the_robot_mid_move(tmp_path):
     assert any(s.message.startswith("aborted") for s in states)
 
 
+@pytest.mark.slow
 def test_give_me_the_block_gives_what_the_gripper_holds(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick", "pick up the white o",
                                           source={"letter": "O", "color": "white"},
@@ -114,6 +118,7 @@ def test_give_me_the_block_gives_what_the_gripper_holds(tmp_path):
                           "  - {expr: \"cube_position('O', 'white') == [0, 0, 99]\"}\n")
 
 
+@pytest.mark.slow
 def test_give_me_the_block_otherwise_takes_the_one_pointed_at(tmp_path):
     steps = (WAKE.format(t="3s") + "  - {at: 3.6s, topic: selection, message: {cell: [26, 8], body_id: 1}}\n"
              + intent("4s", "give", "give me the block", source={"position": "spot"},
@@ -121,6 +126,7 @@ def test_give_me_the_block_otherwise_takes_the_one_pointed_at(tmp_path):
     run(tmp_path, steps + "expect:\n  - {expr: \"cube_position('S', 'black') == [0, 0, 99]\"}\n")
 
 
+@pytest.mark.slow
 def test_without_the_wake_word_when_the_setting_allows_it(tmp_path):
     ws = (REPO / "workstations/ws1.yaml").read_text().replace("wake_word_required: true",
                                                                "wake_word_required: false")

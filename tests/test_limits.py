@@ -133,6 +133,7 @@ def test_aliases_and_nesting_within_the_bounds_still_load():
 
 # -- the bus ------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_a_flood_of_messages_is_bounded_dropped_with_a_log_and_never_drops_a_stop(tmp_path):
     """100 000 messages published at once: the queue keeps QUEUE_LIMIT, the rest are dropped
     and traced once, by topic; a tick delivers at most DRAIN_LIMIT of them; a stop sent into

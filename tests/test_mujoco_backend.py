@@ -95,6 +95,7 @@ def test_place_on_top_of_another_cube(sim):
     assert sim.off("A", "black", (10, 8, 1)) < 5 * MM
 
 
+@pytest.mark.slow
 def test_bridging_place_on_two_neighbours(sim):
     sim.move((10, 8, 1), (12, 8, 1))            # black A beside black B at (14, 8): touching
     sim.move((14, 14, 1), (13, 8, 2))           # white E on both, halfway (the pyramid rule)
@@ -104,6 +105,7 @@ def test_bridging_place_on_two_neighbours(sim):
     assert sim.off("B", "black", (14, 8, 1)) < 5 * MM
 
 
+@pytest.mark.slow
 def test_give_puts_the_cube_in_the_tray_and_take_brings_it_back(sim):
     assert sim.run("pick", (30, 8, 1)).done
     given = sim.run("give")
@@ -164,6 +166,7 @@ def test_home_sleep_greet_and_toggle_gripper(sim):
     assert all(np.linalg.norm(np.subtract(after[k], before[k])) < 0.5 * MM for k in before)
 
 
+@pytest.mark.slow
 def test_same_actions_at_same_times_give_the_same_cubes():
     def once() -> dict:
         sim = Driver()
@@ -173,6 +176,7 @@ def test_same_actions_at_same_times_give_the_same_cubes():
     assert once() == once()
 
 
+@pytest.mark.slow
 def test_render_makes_a_picture(sim, tmp_path):
     try:
         path = sim.backend.save_png(tmp_path / "table.png", camera="overview", width=400, height=300)
@@ -195,6 +199,7 @@ def test_render_failure_is_a_clear_error(sim, monkeypatch):
         sim.backend.render("overview", 64, 48)
 
 
+@pytest.mark.slow
 def test_three_study_tasks():
     """Paper section 6, in physics, each from the table of scenes/ws1_table.yaml."""
     # 1. hand the user a block
@@ -219,6 +224,7 @@ def test_three_study_tasks():
             assert sim.off(letter, color, target) < 5 * MM, (letter, color, target)
 
 
+@pytest.mark.slow
 def test_benchmark_script_runs_and_prints_its_figures():
     import subprocess
     import sys

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from helpers import REPO, write
 from rosa.engine.clock import SimClock
 from rosa.engine.loop import Engine
@@ -31,6 +32,7 @@ def test_demo_scenario_drives_chart_and_tree_end_to_end():
     assert said == ["Hello Alice!", "Goodbye Alice."]
 
 
+@pytest.mark.slow
 def test_two_runs_of_one_scenario_give_identical_traces():
     _, first = run(REPO / "workstations/ws1.yaml", REPO / "scenarios/demo.yaml")
     _, second = run(REPO / "workstations/ws1.yaml", REPO / "scenarios/demo.yaml")

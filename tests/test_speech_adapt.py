@@ -58,6 +58,7 @@ def word_errors(ref: str, hyp: str) -> int:
     return round(jiwer.wer(ref.lower(), hyp.lower() or "<none>") * len(ref.split()))
 
 
+@pytest.mark.slow
 def test_after_enrolment_the_person_is_heard_with_fewer_errors(vocab, enrolled):
     plain = PocketsphinxRecognizer(vocab)
     adapted = PocketsphinxRecognizer(vocab)
@@ -69,6 +70,7 @@ def test_after_enrolment_the_person_is_heard_with_fewer_errors(vocab, enrolled):
     assert sum(h == t for t, h in zip(HELD_OUT, after)) >= 3, after
 
 
+@pytest.mark.slow
 def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
     voice = Voice.read(enrolled)
     assert voice.means.shape == SHAPE and voice.sentences == 30 and voice.frames > 1000
@@ -131,6 +133,7 @@ def test_a_broken_voice_file_is_one_sentence_naming_it(tmp_path):
         Voice.read(bad)
 
 
+@pytest.mark.slow
 def test_broken_weights_or_variances_are_one_sentence_naming_the_file(tmp_path, enrolled):
     means = tmp_path / "user-3.means"
     means.write_bytes(enrolled.read_bytes())
@@ -175,6 +178,7 @@ def signing_in(tmp_path: Path, settings: dict, people: list[str], states: str):
         """))
 
 
+@pytest.mark.slow
 def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled):
     voices = tmp_path / "voices"
     voices.mkdir()
@@ -203,6 +207,7 @@ def test_the_signed_in_person_is_recognised_with_their_voice(tmp_path, enrolled)
     assert engine.host.status["speech"] == "ok"
 
 
+@pytest.mark.slow
 def test_enrol_from_the_command_line(tmp_path, capsys):
     readings = tmp_path / "readings"
     for j, text in enumerate(prompts(load_domain(), 12)):
@@ -228,6 +233,7 @@ def test_prompts_name_letters_in_capitals(capsys):
     assert any(w in LETTERS for line in lines for w in line.split())
 
 
+@pytest.mark.slow
 def test_at_ws2_a_new_person_reads_the_screen_aloud_and_the_robot_learns_their_voice(tmp_path):
     from rosa.engine.clock import SimClock
     from rosa.engine.loop import Engine
@@ -295,6 +301,7 @@ def test_at_ws2_a_new_person_reads_the_screen_aloud_and_the_robot_learns_their_v
     assert len(learnt_on.sentences) == 12
 
 
+@pytest.mark.slow
 def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_path, enrolled):
     from rosa.plugins.speech.messages import AudioFile
     commands = ["give me the black C", "put the white O next to the black R", "pick up the black S",

@@ -118,6 +118,7 @@ def test_partial_words_are_shown_while_the_user_speaks(nlu):
     assert partial[-1][0].text != partial[0][0].text            # the words grow as they come
 
 
+@pytest.mark.slow
 def test_a_pause_inside_a_command_does_not_cut_it(nlu):
     first = speak("put the black A")
     first = first[: int(speech_end(first) * RATE)]              # espeak's own trailing silence
@@ -128,6 +129,7 @@ def test_a_pause_inside_a_command_does_not_cut_it(nlu):
     assert intents[0].entities["destination"]["letter"] == "B"
 
 
+@pytest.mark.slow
 def test_decoding_the_words_so_far_does_not_change_what_is_heard():
     """At a pause the pipeline decodes what it has so far; when the voice goes on, the
     recogniser decodes the segment anew, and must hear what it would have without the pause.
@@ -160,6 +162,7 @@ def test_a_complete_command_is_answered_soon_after_the_voice_stops(nlu):
     assert at - (0.3 + speech_end(x)) < 0.4          # not the 0.5 s silence of an unfinished one
 
 
+@pytest.mark.slow
 def test_a_slow_speaker_pausing_before_and_is_not_cut_off(nlu):
     """espeak-ng at 140 words a minute pauses before "and" for about the hangover; "take the
     piece in my hand" is a whole command, but one that may go on with where the cube goes."""
@@ -197,6 +200,7 @@ def test_the_pause_that_ends_a_pick_follows_the_speakers_pace(nlu):
     assert not pipe.may_go_on("pick up the black A please") and not pipe.may_go_on("pick the A up")
 
 
+@pytest.mark.slow
 def test_a_slow_pick_that_ends_in_please_is_answered_after_the_hangover(nlu):
     x = speak("pick up the black A please", rate=140)
     x = x[: int(speech_end(x) * RATE)]
@@ -320,6 +324,7 @@ def test_the_wake_word_fires_once_then_the_command_is_heard(nlu):
     assert finals(got) == ["give me the black C"]
 
 
+@pytest.mark.slow
 def test_without_the_wake_word_nothing_is_heard(nlu):
     got = run(nlu, np.concatenate([silence(0.3), speak("give me the black C"), silence(0.5),
                                    speak("the licence grants you the right to copy the program")]))
@@ -380,6 +385,7 @@ def test_speech_audio_can_be_written(tmp_path):
     assert len(read_wav(path)) > RATE // 4
 
 
+@pytest.mark.slow
 def test_the_dictionary_has_everyday_variants_and_linking_glides(tmp_path):
     from pathlib import Path
     tiny = Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml"

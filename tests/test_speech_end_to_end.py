@@ -16,6 +16,7 @@ from rosa.engine.cli import main  # noqa: E402
 HERE = REPO / "tests" / "fixtures" / "speech"
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("espeak-ng") is None, reason="espeak-ng is not installed")
 def test_spoken_command_moves_the_black_c_to_the_user(capsys):
     code = main([str(HERE / "ws1_speech.yaml"), "--scenario", str(HERE / "spoken_command.yaml"),

@@ -39,6 +39,7 @@ def test_the_domain_lists_the_fourteen_cube_operations(domain):
         assert name in domain.intents
 
 
+@pytest.mark.slow
 def test_the_domain_generates_at_least_60000_distinct_sentences(domain):
     data = nlu_train.generate(domain)
     commands = {" ".join(w for w, _ in s) for k, s in data if domain.intents[k].operation}
@@ -171,6 +172,7 @@ def test_a_stale_model_says_how_to_retrain(tmp_path):
         nlu_train.load(load_domain(copy))
 
 
+@pytest.mark.slow
 def test_training_is_reproducible_and_the_model_works(tmp_path):
     tiny = load_domain(FIXTURES / "tiny.yaml")
     a = nlu_train.train(tiny, tmp_path / "a.npz", n=1500, progress=False)

@@ -74,6 +74,7 @@ def test_a_spoken_wake_word_and_command_become_wake_word_utterances_and_intent(t
     assert engine.host.status["speech"] == "ok"
 
 
+@pytest.mark.slow
 def test_the_same_audio_gives_the_same_messages_at_the_same_times(tmp_path):
     script = [(0.3, "audio_file", AudioFile("hey_rosa.wav")), (2.0, "audio_file", AudioFile("yes.wav"))]
     first, _, _ = heard(tmp_path / "a", script, 4.0)
@@ -158,6 +159,7 @@ def test_an_unknown_tts_voice_in_the_config_is_refused_in_one_sentence(tmp_path)
     assert "espeak-ng has no voice 'martian'" in engine.host.status["speech"]
 
 
+@pytest.mark.slow
 def test_on_the_wall_clock_a_worker_thread_hears_the_audio(tmp_path):
     from rosa.engine.clock import WallClock
     from rosa.engine.loop import Engine

@@ -2,7 +2,8 @@
 
 Each scenario sends CubeActions to the cube logic, the simulated UR5e carries them out, and
 the scenario ends 2 s after the arm is idle with every cube measured in physics within 5 mm
-of where it should be.
+of where it should be.  That each task's scenario meets its expectations is checked with
+every other scenario's, in tests/test_interaction_scenarios.py.
 """
 
 from __future__ import annotations
@@ -12,18 +13,9 @@ import pytest
 pytest.importorskip("mujoco")
 
 from helpers import REPO  # noqa: E402
-from rosa.engine.cli import main  # noqa: E402
 
 
-@pytest.mark.parametrize("scenario", ["task1_handover", "task2_spell_rosa", "task3_pyramid"])
-def test_study_task_in_physics(scenario, capsys):
-    code = main([str(REPO / "workstations/ws1.yaml"), "--scenario",
-                 str(REPO / f"scenarios/{scenario}.yaml"), "--view", "none"])
-    out = capsys.readouterr().out
-    assert code == 0, out
-    assert "expectations met" in out
-
-
+@pytest.mark.slow
 def test_pyramid_stands_and_every_cube_is_within_5_mm():
     from rosa.engine.clock import SimClock
     from rosa.engine.loop import Engine
