@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from helpers import REPO, write
 from rosa.engine.cli import main
 
@@ -16,6 +17,7 @@ def test_scenario_run_passes_and_prints_the_session(capsys):
     assert "listening" in out and "Hello Alice" in out
 
 
+@pytest.mark.slow
 def test_shipped_names_resolve_without_paths(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert main(["ws1.yaml", "--scenario", "demo.yaml", "--view", "none"]) == 0
@@ -48,6 +50,7 @@ def test_missing_workstation_file(capsys, tmp_path):
     assert "nope.yaml: file not found" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_trace_file_has_every_event_with_sim_time(tmp_path, capsys):
     trace = tmp_path / "out.jsonl"
     main(["ws1.yaml", "--scenario", "demo.yaml", "--view", "none", "--trace", str(trace)])

@@ -49,6 +49,7 @@ def intent(t, name, text, conf=0.9, **entities):
 WAKE = "  - {{at: {t}, topic: wake_word, message: {{text: hey rosa}}}}\n"
 
 
+@pytest.mark.slow
 def test_low_confidence_is_confirmed_before_anything_moves(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick_give", "give me the black t", 0.4,
                                          source={"letter": "T", "color": "black"},
@@ -61,6 +62,7 @@ def test_low_confidence_is_confirmed_before_anything_moves(tmp_path):
     assert "Did you mean: give you the black T?" in said
 
 
+@pytest.mark.slow
 def test_no_to_a_confirmation_does_nothing(tmp_path):
     steps = (WAKE.format(t="3s") + intent("4s", "pick_give", "give me the black t", 0.4,
                                          source={"letter": "T", "color": "black"},

@@ -334,6 +334,7 @@ def test_the_signed_in_person_s_voice_is_learnt_further_from_their_commands(tmp_
     assert sentences_file(tmp_path / "voices", 1).is_file()
 
 
+@pytest.mark.slow
 def test_one_person_s_readings_never_count_for_the_next(tmp_path):
     from rosa.plugins.speech.messages import AudioFile
     write_wav(tmp_path / "reading.wav", speak("give me the black C", VOICE))

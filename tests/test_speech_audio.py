@@ -100,6 +100,7 @@ def test_a_known_sentence_is_decoded(nlu):
     assert intent.name == "pick_give" and intent.entities["source"]["letter"] == "C"
 
 
+@pytest.mark.slow
 def test_an_e_after_letter_is_heard_as_e_not_b(nlu):
     # said "lette-ree": without the linking r the recogniser heard "the letter B"
     got = run(nlu, np.concatenate([silence(0.3), speak("give me the letter E")]), wake={"required": False})
@@ -408,6 +409,7 @@ def test_a_word_without_a_pronunciation_is_named_and_leaves_no_files(tmp_path):
     assert not list((tmp_path / "cache").rglob("tmp-*"))
 
 
+@pytest.mark.slow
 def test_stop_is_heard_from_anyone_without_the_wake_word(nlu):
     got = run(nlu, np.concatenate([silence(0.3), speak("stop"), silence(0.6),
                                    speak("give me the black C")]))

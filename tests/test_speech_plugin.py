@@ -54,6 +54,7 @@ def heard(tmp_path: Path, script: list[tuple[float, str, object]], seconds: floa
     return got, engine, recorder
 
 
+@pytest.mark.slow
 def test_a_spoken_wake_word_and_command_become_wake_word_utterances_and_intent(tmp_path):
     got, engine, _ = heard(tmp_path, [(0.5, "audio_file", AudioFile("hey_rosa.wav")),
                                       (2.5, "audio_file", AudioFile("move_the_black_s_over_there.wav"))], 7.0)
@@ -92,6 +93,7 @@ def test_injected_text_is_understood_without_audio(tmp_path):
     assert [m.text for _, topic, m in got if topic == "utterance"] == ["give me the block"]
 
 
+@pytest.mark.slow
 def test_while_the_robot_speaks_the_microphone_hears_nothing(tmp_path):
     script = [(0.2, "say", Say(text="Please tell me which cube you mean, the black one or the white one")),
               (0.3, "audio_file", AudioFile("hey_rosa.wav"))]

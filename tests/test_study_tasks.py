@@ -36,6 +36,7 @@ def test_pyramid_stands_and_every_cube_is_within_5_mm():
     assert max(e for e in errors.values() if e is not None) < 5
 
 
+@pytest.mark.slow
 def test_snapshot_action_renders_the_simulated_table(tmp_path):
     import cv2
     from helpers import engine_for, step, write

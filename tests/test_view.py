@@ -83,6 +83,7 @@ def test_live_view_shows_the_session_in_80x24():
     assert "listening -> understood  (intent)" in text
 
 
+@pytest.mark.slow
 def test_live_view_shows_signed_in_ready_after_the_command():
     engine = engine_at(0)
     view = listening(LiveView(engine, small_console()))
@@ -151,6 +152,7 @@ def test_small_terminal_does_not_crash():
     assert len(lines) == 12 and "signed_in.active" in lines[1]
 
 
+@pytest.mark.slow
 def test_line_view_prints_transitions_not_noise():
     engine = engine_at(0)
     console = small_console()
