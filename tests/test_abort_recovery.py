@@ -20,6 +20,8 @@ import pytest
 os.environ.setdefault("MUJOCO_GL", "egl")
 pytest.importorskip("mujoco")
 
+pytestmark = pytest.mark.slow     # physics: each stop runs the arm in MuJoCo
+
 from helpers import REPO, engine_for, step, write  # noqa: E402
 from rosa.engine import hookimpl  # noqa: E402
 from rosa.engine.messages import IN_GRIPPER, WITH_USER, Intent  # noqa: E402
