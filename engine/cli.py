@@ -183,6 +183,8 @@ def check(argv: list[str], out: Console) -> int:
         out.print("  actuator topics (anyone may send a stop): " + "; ".join(
             f"{topic} from {', '.join(who) or 'nobody'}" for topic, who in grants.items()),
             highlight=False)
+    for note in loaded.notes:
+        out.print(f"[yellow]note[/]: {loaded.file}: {note}", highlight=False)
     return 0
 
 

@@ -185,3 +185,31 @@ def rosa_user_files(user_id: int) -> list[Any]:
 @hookspec
 def rosa_trace_panels() -> dict[str, Any]:
     """Return panels for the live view: ``{title: callable() -> rich renderable}``."""
+
+
+# -- contracts: what a plugin produces and what it needs (checked while loading) --------
+
+@hookspec
+def rosa_intents() -> dict[str, Any]:
+    """Return the intents this plugin can produce: ``{name: rosa.engine.contracts.IntentSpec}``.
+
+    The vocabulary has one owner, a domain file (the speech domain's ``intents:``); the
+    plugins that read it publish it here, and behaviours and plugins read it from the
+    registry instead of copying names.  A scenario step or a guard that names an intent no
+    loaded plugin declares is a load error.  Two plugins may declare the same intent alike.
+    """
+
+
+@hookspec
+def rosa_intent_fields() -> list[str]:
+    """Return expression paths whose value is an intent name, such as ``"pending.op"``
+    (a command the dialogue keeps), so that ``pending.op == 'x'`` is checked like
+    ``intent.name == 'x'``."""
+
+
+@hookspec
+def rosa_reads() -> dict[str, bool]:
+    """Return the blackboard keys this plugin reads and does not declare itself:
+    ``{key: needed}``.  A needed key that neither the workstation, a topic nor another
+    plugin's :func:`rosa_blackboard` provides is a load error naming this plugin; a key
+    that is not needed only goes without (``rosa-engine check`` says so)."""

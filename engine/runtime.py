@@ -34,6 +34,8 @@ class Registry:
     blackboard: dict[str, Any] = field(default_factory=dict)   # key -> initial value
     actuators: set[str] = field(default_factory=set)           # topics only grantees publish on
     owners: dict[str, str] = field(default_factory=dict)       # "action:say" -> plugin
+    intents: dict[str, Any] = field(default_factory=dict)      # name -> contracts.IntentSpec
+    intent_fields: set[str] = field(default_factory=set)       # paths holding an intent name
 
     def scope_names(self) -> frozenset[str]:
         return SCOPE_NAMES | frozenset(self.blackboard) | frozenset(self.topics)

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from .actions import check_names
+from .contracts import INTENT_TOPIC, check_intent_message
 from .errors import ConfigError, MessageError, RosaError, Where
 from .expr import Expr, compile_expr, parse_duration
 from .loop import Engine
@@ -157,6 +158,8 @@ def _steps(raw: YDict, at: Where, registry: Registry, events: set[str]) -> list[
             message = registry.topics[topic].from_dict(dict(raw.get("message") or {}))
         except MessageError as exc:
             raise ConfigError(mw, str(exc)) from None
+        if topic == INTENT_TOPIC:       # only what a loaded plugin (speech) can produce
+            check_intent_message(message, mw, registry.intents)
     times = [t0]
     if "every" in raw:
         every = parse_duration(raw["every"], at.child("every", raw.line_of("every")))

@@ -16,6 +16,7 @@ from .blackboard import Blackboard
 from .builtins import CORE, CorePlugin
 from .bus import Bus
 from .clock import Clock
+from .contracts import NO_VOCABULARY, check_charts, check_reads, check_trees, collect_fields, collect_intents
 from .errors import ConfigError, ConfigErrors, PluginError, RosaError, Where
 from .grants import BEHAVIOURS, SCENARIO
 from .messages import MESSAGE_TYPES
@@ -60,6 +61,7 @@ class Loaded:
     run_trees: list[str] = field(default_factory=list)
     sources: list[Path] = field(default_factory=list)
     trace_options: dict = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)   # what `check` says besides errors
 
     def known_events(self) -> set[str]:
         return known_events(self.registry, self.trees, raised_events(self))
@@ -111,6 +113,10 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
         runtime=runtime, host=host, registry=registry, entries=entries,
         trace_options=dict(data.get("trace") or {}),
     )
+    pw = root.child("plugins", line_of(data, "plugins", root.line))
+    loaded.notes = check_reads(host, set(registry.blackboard), pw)
+    if not registry.intents:
+        loaded.notes.append(NO_VOCABULARY)
     _behaviours(loaded, root)
     for i, src in enumerate(data.get("sources") or []):
         file = (path.parent / src["scenario"]).resolve()
@@ -239,6 +245,9 @@ def _declarations(data: YDict, root: Where, host: PluginHost, registry: Registry
                              context=PluginContext(entry.name, runtime, base))
         except PluginError as exc:
             raise ConfigError(entry.where, str(exc)) from None
+    # asked once configured: a plugin's vocabulary comes from the domain file it is given
+    registry.intents = collect_intents(host, registry.owners, pw)
+    registry.intent_fields = collect_fields(host, pw)
 
 
 def _grants(data: YDict, root: Where, host: PluginHost, bus: Bus, registry: Registry) -> None:
@@ -316,6 +325,8 @@ def _behaviours(loaded: Loaded, root: Where) -> None:
             if state.tree:
                 _need_tree(loaded, state.tree, state.where.child("tree"))
     check_events(loaded.charts, loaded.known_events())
+    check_charts(loaded.charts, loaded.registry.intents, loaded.registry.intent_fields)
+    check_trees(loaded.trees, loaded.registry.intents, loaded.registry.intent_fields)
 
 
 def _file(base: Path, rel: str, where: Where) -> Path:

@@ -12,18 +12,13 @@ These functions only read and copy commands; the YAML decides when to call them.
 from __future__ import annotations
 
 import copy
+from collections.abc import Mapping
 from typing import Any
 
 from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER
 
 SLOTS = ("source", "destination")
 EMPTY = {"letter": None, "color": None, "position": None}
-# The speech module's 14 cube operations (plugins/speech/domain/cubes.yaml) and the other
-# names scenarios use; any intent carrying a source or destination is a cube operation too.
-CUBE_OPS = {"pick", "take", "place", "give", "pick_place", "take_place", "pick_give",
-            "pick_spot", "place_spot", "pick_give_spot", "pick_place_to_spot",
-            "pick_place_from_spot", "pick_place_spots", "take_place_spot",
-            "pick_place_spot", "place_on", "move_spot_to_spot", "put_back"}
 
 
 def _cube(value: Any) -> dict:
@@ -36,9 +31,10 @@ def _cube(value: Any) -> dict:
     return out
 
 
-def command_from(intent: Any, end: float | None = None) -> dict | None:
-    """The command an Intent asks for, or None if it is not a cube operation."""
-    if not is_cube_op(intent):
+def command_from(intent: Any, end: float | None = None,
+                 vocabulary: Mapping[str, Any] | None = None) -> dict | None:
+    """The command an Intent asks for, or None if it is not a command."""
+    if not is_cube_op(intent, vocabulary):
         return None
     e = dict(intent.entities or {})
     return {"op": intent.name, "source": _cube(e.get("source")),
@@ -48,11 +44,17 @@ def command_from(intent: Any, end: float | None = None) -> dict | None:
             "end": float(end if end is not None else intent.timestamp)}
 
 
-def is_cube_op(intent: Any) -> bool:
+def is_cube_op(intent: Any, vocabulary: Mapping[str, Any] | None = None) -> bool:
+    """Whether ``intent`` is a command: the vocabulary (``rosa_intents``, from the speech
+    domain) says so, for a cube operation or "put everything back"; an intent it does not
+    name (or with no vocabulary loaded) is one if it carries a source or a destination."""
     if intent is None:
         return False
+    spec = (vocabulary or {}).get(intent.name)
+    if spec is not None:
+        return bool(spec.command)
     entities = getattr(intent, "entities", None) or {}
-    return intent.name in CUBE_OPS or "source" in entities or "destination" in entities
+    return "source" in entities or "destination" in entities
 
 
 def needs_spot(cmd: dict | None, slot: str) -> bool:

@@ -96,10 +96,27 @@ class InteractionPlugin:
             return []
         return [list(s.cell) for s in self.people.selections_after(t, self._session())]
 
+    def _vocabulary(self) -> dict[str, Any]:
+        """The intents the loaded plugins declare (``rosa_intents``), read, never copied."""
+        return self.context.runtime.registry.intents
+
     def _command(self, intent: Any) -> dict | None:
         utterance = self.context.blackboard.get("utterance")
         end = utterance.end if utterance is not None and utterance.final and utterance.end else None
-        return fusion.command_from(intent, end if end is not None else self._now())
+        return fusion.command_from(intent, end if end is not None else self._now(),
+                                   self._vocabulary())
+
+    def _is_command(self, intent: Any) -> bool:
+        return fusion.is_cube_op(intent, self._vocabulary())
+
+    @hookimpl
+    def rosa_intent_fields(self) -> list[str]:
+        return ["pending.op"]           # a command keeps the intent's name as its op
+
+    @hookimpl
+    def rosa_reads(self) -> dict[str, bool]:
+        # whose pointing and speech count; pointing is ignored while the robot moves
+        return {"session_body": True, "gesture_paused": False}
 
     def _speaker(self, message: Any) -> int:
         who = getattr(message, "speaker", getattr(message, "body_id", -1))
@@ -151,7 +168,7 @@ class InteractionPlugin:
             "addressed": self._addressed,
             "who_said": self._who_said,
             "command_from": self._command,
-            "is_cube_op": fusion.is_cube_op,
+            "is_cube_op": self._is_command,
             "needs_spot": fusion.needs_spot,
             "unspecified": fusion.unspecified,
             "fill": fusion.fill,

@@ -51,6 +51,7 @@ from typing import Any
 
 from rosa.engine import hookimpl
 from rosa.engine.actions import ActionSpec
+from rosa.engine.contracts import IntentSpec
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say, Utterance
 
@@ -136,6 +137,17 @@ class SpeechPlugin:
     @hookimpl
     def rosa_blackboard(self) -> dict[str, Any]:
         return {"speech_state": "asleep"}
+
+    @hookimpl
+    def rosa_intents(self) -> dict[str, IntentSpec]:
+        # what the NLU can say: its domain's intents ("unknown" included, it says that too)
+        return {name: IntentSpec.of(spec.operation, spec.command)
+                for name, spec in self.domain.intents.items()}
+
+    @hookimpl
+    def rosa_reads(self) -> dict[str, bool]:
+        # the cubes' letters (letters: auto; else all of A-Z), the signed-in person's voice
+        return {"scene": False, "user_profile": False}
 
     @hookimpl
     def rosa_actions(self) -> dict[str, ActionSpec]:

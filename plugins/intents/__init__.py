@@ -1,0 +1,1 @@
+"""The intent vocabulary of a workstation fed by scripted or typed intents (no speech)."""
