@@ -17,7 +17,7 @@ steps:
   - {at: 3.5s, topic: spot, message: {point: [0.49, 0.45, 0.0], cell: [20, 18], dwell: 0.5}}
   - {at: 4.0s, topic: selection, message: {cell: [20, 18], body_id: 1}}
   - {at: 4.6s, topic: utterance, message: {text: "place the black cube a here", start: 3.3, end: 4.6}}
-  - {at: 4.7s, topic: intent, message: {name: pick_place_spot, text: "place the black cube a here",
+  - {at: 4.7s, topic: intent, message: {name: pick_place_to_spot, text: "place the black cube a here",
        confidence: 0.91, entities: {source: {letter: A, color: black}, destination: {position: spot}}}}
 expect:
   - published: {topic: cube_action, match: {destination: {position: [20.0, 18.0, 0.0]}}}

@@ -16,7 +16,7 @@ steps:
   - {at: 3s, topic: wake_word, message: {text: "hey rosa"}}
   - {at: 4s, topic: intent, message: {name: pick_give, text: "give me the a", confidence: 0.9,
        entities: {source: {letter: A}, destination: {position: [0, 0, 99]}}}}
-  - {at: 7s, topic: intent, message: {name: unknown, text: "the white one", confidence: 0.8,
+  - {at: 7s, topic: intent, message: {name: pick_place, text: "the white one", confidence: 0.8,
        entities: {source: {color: white}}}}
 expect:
   - {at: 5s, state: {session: signed_in.active.asking}}

@@ -14,13 +14,13 @@ steps:
        {box: [300, 120, 380, 210], landmarks: [[320, 150], [360, 150], [340, 170], [325, 190], [355, 190]],
         identity: 1, name: Alice}}
   - {at: 3s, topic: wake_word, message: {text: "hey rosa"}}
-  - {at: 4s, topic: intent, message: {name: place_on, text: "put the white e on the black a", confidence: 0.9,
+  - {at: 4s, topic: intent, message: {name: pick_place, text: "put the white e on the black a", confidence: 0.9,
        entities: {source: {letter: E, color: white}, destination: {letter: A, color: black}}}}
   - {at: 14s, topic: wake_word, message: {text: "hey rosa"}}
-  - {at: 15s, topic: intent, message: {name: place_on, text: "put the black r on the black a", confidence: 0.9,
+  - {at: 15s, topic: intent, message: {name: pick_place, text: "put the black r on the black a", confidence: 0.9,
        entities: {source: {letter: R, color: black}, destination: {letter: A, color: black}}}}
   - {at: 19s, topic: wake_word, message: {text: "hey rosa"}}
-  - {at: 20s, topic: intent, message: {name: place_on, text: "then put it on the white e", confidence: 0.9,
+  - {at: 20s, topic: intent, message: {name: pick_place, text: "then put it on the white e", confidence: 0.9,
        entities: {source: {letter: R, color: black}, destination: {letter: E, color: white}}}}
 expect:
   - {at: 13s, expr: "cube_position('E', 'white') == [10, 8, 2]"}

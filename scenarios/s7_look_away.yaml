@@ -16,7 +16,7 @@ steps:
         identity: 1, name: Alice}}
   - {at: 3.0s, topic: wake_word, message: {text: "hey rosa"}}
   - {at: 3.2s, topic: selection, message: {cell: [24, 18], body_id: 1}}
-  - {at: 4.2s, topic: intent, message: {name: pick_place_spot, text: "put the black s there", confidence: 0.9,
+  - {at: 4.2s, topic: intent, message: {name: pick_place_to_spot, text: "put the black s there", confidence: 0.9,
        entities: {source: {letter: S, color: black}, destination: {position: spot}}}}
 expect:
   - {at: 4.5s, state: {session: signed_in.active}}

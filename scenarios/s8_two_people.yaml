@@ -30,7 +30,7 @@ steps:
   # Alice does
   - {at: 6s, topic: wake_word, message: {text: "hey rosa", speaker: 1}}
   - {at: 6.8s, topic: selection, message: {cell: [20, 18], body_id: 1}}
-  - {at: 7.2s, topic: intent, message: {name: pick_place_spot, text: "put the black a here", confidence: 0.9,
+  - {at: 7.2s, topic: intent, message: {name: pick_place_to_spot, text: "put the black a here", confidence: 0.9,
        speaker: 1, entities: {source: {letter: A, color: black}, destination: {position: spot}}}}
 expect:
   - {at: 2s, state: {session: signed_in.active.ready}, blackboard: {session_body: 1, user_name: Alice}}

@@ -72,7 +72,7 @@ def test_no_to_a_confirmation_does_nothing(tmp_path):
 
 
 def test_a_question_times_out_with_bounded_retries_then_gives_up(tmp_path):
-    steps = WAKE.format(t="3s") + intent("4s", "pick_place_spot", "put the black a there",
+    steps = WAKE.format(t="3s") + intent("4s", "pick_place_to_spot", "put the black a there",
                                          source={"letter": "A", "color": "black"},
                                          destination={"position": "spot"})
     _, rec, said = run(tmp_path, steps + "expect:\n  - {state: {session: signed_in.active.ready}}\n",
@@ -83,7 +83,7 @@ def test_a_question_times_out_with_bounded_retries_then_gives_up(tmp_path):
 
 
 def test_a_pointed_answer_completes_the_pending_command(tmp_path):
-    steps = (WAKE.format(t="3s") + intent("4s", "pick_place_spot", "put the black a there",
+    steps = (WAKE.format(t="3s") + intent("4s", "pick_place_to_spot", "put the black a there",
                                           source={"letter": "A", "color": "black"},
                                           destination={"position": "spot"})
              + "  - {at: 8s, topic: selection, message: {cell: [20, 18], body_id: 1}}\n")

@@ -45,7 +45,7 @@ def said_at(tmp_path, body: str, duration: str, tutorial: str = "done") -> list[
 def test_an_unanswered_question_is_asked_every_8_s_then_given_up_8_s_later(tmp_path):
     steps = """\
   - {at: 3s, topic: wake_word, message: {text: hey rosa}}
-  - {at: 4s, topic: intent, message: {name: pick_place_spot, text: "put the black a there",
+  - {at: 4s, topic: intent, message: {name: pick_place_to_spot, text: "put the black a there",
      confidence: 0.9, entities: {source: {letter: A, color: black}, destination: {position: spot}}}}
 expect:
   - {state: {session: signed_in.active.ready}}

@@ -226,7 +226,8 @@ def test_stop_from_anyone_aborts_while_nobody_is_signed_in(tmp_path):
 
 # -- pointing and speech say whose they are --------------------------------------------
 
-PLACE_HERE = ("{{at: {t}, topic: intent, message: {{name: pick_place_spot, text: \"put the black a here\", "
+PLACE_HERE = ("{{at: {t}, topic: intent, message: {{name: pick_place_to_spot, "
+              "text: \"put the black a here\", "
               "confidence: 0.9, speaker: 1, entities: {{source: {{letter: A, color: black}}, "
               "destination: {{position: spot}}}}}}}}")
 

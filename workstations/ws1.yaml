@@ -10,6 +10,10 @@ plugins:
     config: {backend: mujoco, scene: ../scenes/ws1_table.yaml}
   - use: users
   - use: interaction
+  # WS1 has no microphone here: scenarios publish intents.  They may only be intents that
+  # speech can produce, so the vocabulary is the speech domain's (one file owns it).
+  - use: intents
+    config: {domain: ../plugins/speech/domain/cubes.yaml}
 # Who may publish on actuator topics (anyone may send a stop). This is the default, written
 # out so that a reader sees it: the session's behaviours, and the cube logic for the robot
 # actions of the cube actions they send.
