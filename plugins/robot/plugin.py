@@ -1,6 +1,7 @@
 """The robot module as an engine plugin: ``robot_action`` in, ``robot_state`` and ``cube`` out.
 
-Config picks the backend (``dryrun``, ``mujoco`` or ``rtde``) and the scene file it works in.
+Config picks the backend (``dryrun``, ``mujoco``, ``rtde`` or one a package installs in
+the entry-point group ``rosa.robot_backends``, :mod:`.backends`) and the scene file it works in.
 After each finished action the cube it handled is reported on ``cube`` with its new
 position, as the paper's Robot Module reports to the Scene Module; the backend is stepped on
 every tick with the workstation clock, so a simulated arm moves on simulated time.
@@ -16,15 +17,16 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from rosa.engine import hookimpl
+from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.errors import PluginError
 from rosa.engine.messages import IN_GRIPPER, WITH_USER, CubeMessage, RobotAction, RobotState
 
 from ..scene.scenefile import load_scene_file
 from .backend import HANDOVER, Progress
+from .backends import ENTRY_POINT_GROUP, BackendSpec, backend_spec, installed_backends
 from .queue import RobotQueue
 
-BACKENDS = ("dryrun", "mujoco", "rtde")
+DEFAULT_BACKEND = "mujoco"
 
 
 def _where(place: tuple[float, ...]) -> str:
@@ -39,37 +41,50 @@ def _where(place: tuple[float, ...]) -> str:
 class RobotPlugin:
     def __init__(self) -> None:
         self.config: dict = {}
-        self.context: Any = None
+        self.context: PluginContext = None  # type: ignore[assignment]  # set in rosa_configure
         self.queue: RobotQueue | None = None
         self.backend: Any = None
+        self.backends: dict[str, BackendSpec | str] | None = None   # installed, once looked up
+
+    def _backends(self) -> dict[str, BackendSpec | str]:
+        if self.backends is None:
+            self.backends = installed_backends()
+        return self.backends
+
+    @hookimpl
+    def rosa_call_budget(self, simulated: bool) -> float | None:
+        # On a simulated clock the MuJoCo backend steps its physics inside rosa_tick, which a
+        # loaded machine can slow far past the workstation's budget; live it runs on a thread.
+        return 60.0 if simulated else None
 
     @hookimpl
     def rosa_config_schema(self) -> dict:
+        # each installed backend's options under its name, with the schema it gives
+        options = {name: spec.schema if isinstance(spec, BackendSpec) else {"type": "object"}
+                   for name, spec in self._backends().items()}
         return {
             "type": "object", "additionalProperties": False, "required": ["scene"],
             "properties": {
-                "backend": {"enum": list(BACKENDS), "description": "default mujoco"},
+                "backend": {**({"enum": sorted(options)} if options else {"type": "string"}),
+                            "description": f"an installed robot backend ({ENTRY_POINT_GROUP}); "
+                                           f"default {DEFAULT_BACKEND}"},
                 "scene": {"type": "string", "description": "scene file: grid, robot base, cubes"},
-                "dryrun": {"type": "object", "additionalProperties": False,
-                           "properties": {"duration": {"type": "number", "minimum": 0}}},
-                "mujoco": {"type": "object", "additionalProperties": False,
-                           "properties": {"speed": {"type": "number", "exclusiveMinimum": 0,
-                                                    "maximum": 1},
-                                          "viewer": {"type": "boolean"}}},
-                "rtde": {"type": "object", "additionalProperties": False, "required": ["host"],
-                         "properties": {"host": {"type": "string"}}},
+                **options,
             },
         }
 
     @hookimpl
-    def rosa_configure(self, config: dict, context: Any) -> None:
+    def rosa_configure(self, config: dict, context: PluginContext) -> None:
         self.config = config
         self.context = context
         self.scene_path = context.path(config["scene"])
         if not self.scene_path.exists():
             raise PluginError(f"scene file not found: {self.scene_path}")
-        if config.get("backend") == "rtde" and "rtde" not in config:
-            raise PluginError("the rtde backend needs 'rtde: {host: ADDRESS}'")
+        kind = config.get("backend", DEFAULT_BACKEND)
+        required = backend_spec(kind, self._backends()).schema.get("required")
+        if required and kind not in config:
+            raise PluginError(f"the {kind} backend needs '{kind}: {{"
+                              + ", ".join(f"{key}: ..." for key in required) + "}'")
         self.scene = load_scene_file(self.scene_path)
         self.grid = self.scene.grid
         # where each cube (by id) should be after the actions done so far, to compare with
@@ -81,23 +96,12 @@ class RobotPlugin:
         return {"cube": CubeMessage}
 
     def _make_backend(self) -> Any:
-        kind = self.config.get("backend", "mujoco")
+        kind = self.config.get("backend", DEFAULT_BACKEND)
         options = dict(self.config.get(kind) or {})
-        if kind == "dryrun":
-            from .dryrun import DryRunBackend
-            return DryRunBackend(**options)
-        if kind == "mujoco":
-            try:
-                from .mujoco.backend import MujocoBackend
-            except ImportError as exc:
-                raise PluginError(f"the mujoco backend needs the 'robot' extra "
-                                  f"(pip install 'rosa-engine[robot]'): {exc}") from None
-            return MujocoBackend(self.scene_path, **options)
-        from .rtde import RtdeBackend
-        return RtdeBackend(self.scene_path, **options)
+        return backend_spec(kind, self._backends()).make(self.scene_path, options)
 
     @hookimpl
-    def rosa_start(self, context: Any) -> None:
+    def rosa_start(self, context: PluginContext) -> None:
         self.backend = self._make_backend()
         self.backend.start()
         self.queue = RobotQueue(self.backend, self._report)
@@ -114,12 +118,8 @@ class RobotPlugin:
             self.queue.submit(RobotAction(mode="abort"), self.context.clock.now())
 
     @hookimpl
-    def rosa_subscriptions(self) -> list[str]:
-        return ["robot_action"]
-
-    @hookimpl
-    def rosa_message(self, topic: str, message: RobotAction) -> None:
-        self.queue.submit(message, self.context.clock.now())
+    def rosa_subscriptions(self) -> dict[str, Subscriber]:
+        return {"robot_action": lambda action: self.queue.submit(action, self.context.clock.now())}
 
     @hookimpl
     def rosa_tick(self, now: float) -> None:
@@ -220,13 +220,8 @@ class RobotPlugin:
 
     @hookimpl
     def rosa_trace_panels(self) -> dict[str, Any]:
-        def panel() -> str:
-            q = self.queue
-            if q is None:
-                return "not started"
-            lines = [f"{self.backend.name}: {q.state}" + (f" — {q.message}" if q.message else "")]
-            if q.current is not None:
-                lines.append(f"now: {q.current.mode} {q.detail}")
-            lines += [f"next: {a.mode} {a.position or ''}" for a in list(q.pending)[:3]]
-            return "\n".join(lines)
-        return {"robot": panel}
+        from .panel import robot_panel
+
+        return {"robot": lambda: robot_panel(
+            self.config.get("backend", DEFAULT_BACKEND), self.context.blackboard.get("robot_state"),
+            self.queue.detail if self.queue is not None else "")}
