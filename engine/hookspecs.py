@@ -19,7 +19,7 @@ with one is refused when it is loaded; no hook is ``firstresult``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
@@ -54,6 +54,13 @@ class PluginContext(Protocol):
     def simulated(self) -> bool:
         """The clock is simulated (a scenario, ``check``): time moves only when the loop
         advances it, so a plugin does inline what its threads do live."""
+        ...
+
+    @property
+    def intents(self) -> Mapping[str, Any]:
+        """The intent vocabulary the loaded plugins declare (:func:`rosa_intents`):
+        ``{name: rosa.engine.contracts.IntentSpec}``, filled once every plugin is configured;
+        read it when a message comes, never copy names."""
         ...
 
     def path(self, value: str) -> Path:

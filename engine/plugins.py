@@ -101,6 +101,10 @@ class PluginContext:
     def simulated(self) -> bool:
         return isinstance(self.runtime.clock, SimClock)
 
+    @property
+    def intents(self):
+        return self.runtime.registry.intents
+
     def raise_event(self, name: str, data: Any = None) -> None:
         self.runtime.raise_event(name, data)
 

@@ -22,6 +22,7 @@ ignored.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 from rosa.engine import PluginContext, Subscriber, hookimpl
@@ -92,9 +93,9 @@ class InteractionPlugin:
             return []
         return [list(s.cell) for s in self.people.selections_after(t, self._session())]
 
-    def _vocabulary(self) -> dict[str, Any]:
+    def _vocabulary(self) -> Mapping[str, Any]:
         """The intents the loaded plugins declare (``rosa_intents``), read, never copied."""
-        return self.context.runtime.registry.intents
+        return self.context.intents
 
     def _command(self, intent: Any) -> dict | None:
         utterance = self.context.blackboard.get("utterance")
