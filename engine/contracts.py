@@ -1,9 +1,10 @@
 """Contracts between plugins and behaviours that loading checks: the intent vocabulary and
 the blackboard keys plugins read.
 
-The intent vocabulary has one owner, a domain file; plugins publish it through
-``rosa_intents`` (the speech plugin, from the domain it understands; the intents plugin, for
-workstations fed by scripted or typed intents).  A guard, tree condition or scenario step
+Each intent has one owner, which publishes it through ``rosa_intents``: what is said, a
+domain file (the speech plugin, from the domain it understands; the intents plugin, for
+workstations fed by scripted or typed intents); a command no sentence of the domain says
+yet, the plugin that carries it out (``put_back``, the cube logic).  A guard, tree condition or scenario step
 that names an intent, or an entity, that no loaded plugin declares is a load error with the
 file, the line and a suggestion; so is a blackboard key a plugin needs (``rosa_reads``) that
 nobody provides.
@@ -12,7 +13,7 @@ nobody provides.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from .errors import ConfigError, PluginError, Where
@@ -25,23 +26,28 @@ CUBE_ENTITIES = ("source", "destination", "relation", "relative_to")
 CUBE_FIELDS = ("letter", "color", "position")
 RELATIONS = ("on", "next_to")
 INTENT_TOPIC = "intent"
-NO_VOCABULARY = ("no plugin declares intents, so intent names are not checked (load speech, or "
+NO_VOCABULARY = ("no plugin declares what is said, so intent names are not checked (load speech, or "
                  "intents with the domain file that the scripted intents follow)")
 
 
 @dataclass(frozen=True)
 class IntentSpec:
     """One intent of the vocabulary: a cube ``operation`` (pick, pick_place, ...) or None,
-    whether the dialogue takes it as a ``command``, and the ``entities`` it may carry."""
+    whether the dialogue takes it as a ``command``, and the ``entities`` it may carry.
+    ``adds``: declared by the plugin that carries the command out, adding to what a domain
+    says; on its own it is no vocabulary to check names against (a workstation with the cube
+    logic and no speech or intents plugin is not checked)."""
 
     operation: str | None = None
     command: bool = False
     entities: tuple[str, ...] = ()
+    adds: bool = field(default=False, compare=False)
 
     @classmethod
-    def of(cls, operation: str | None = None, command: bool = False) -> IntentSpec:
-        """The spec of a domain file's intent: a cube operation carries the cube entities."""
-        return cls(operation, bool(operation) or command, CUBE_ENTITIES if operation else ())
+    def of(cls, operation: str | None = None) -> IntentSpec:
+        """The spec of a domain file's intent: a cube operation is a command and carries the
+        cube entities; any other intent is dialogue."""
+        return cls(operation, bool(operation), CUBE_ENTITIES if operation else ())
 
 
 def collect_intents(host: Any, owners: dict[str, str], where: Where) -> dict[str, IntentSpec]:
@@ -136,9 +142,15 @@ def _unknown_intent(name: str, intents: dict[str, IntentSpec]) -> str:
             f"{', '.join(known)}")
 
 
+def is_vocabulary(intents: dict[str, IntentSpec]) -> bool:
+    """Whether the declared intents say what users may say (a domain is loaded), so that
+    names are checked against them."""
+    return any(not spec.adds for spec in intents.values())
+
+
 def check_charts(charts: list, intents: dict[str, IntentSpec], fields: set[str]) -> None:
     """Guards name declared intents (unchecked where no plugin declares any)."""
-    if not intents:
+    if not is_vocabulary(intents):
         return
     for chart in charts:
         for state in chart.all_states.values():
@@ -161,7 +173,7 @@ def strings_in(node: Any, where: Where) -> Iterator[tuple[str, Where]]:
 
 
 def check_trees(trees: dict, intents: dict[str, IntentSpec], fields: set[str]) -> None:
-    if not intents:
+    if not is_vocabulary(intents):
         return
     for spec in trees.values():
         root = Where(spec.file, getattr(spec.data, "line", 1))
@@ -174,7 +186,7 @@ def check_trees(trees: dict, intents: dict[str, IntentSpec], fields: set[str]) -
 def check_intent_message(message: Any, where: Where, intents: dict[str, IntentSpec]) -> None:
     """A scripted Intent names a declared intent and carries only the entities it may
     (unchecked where no plugin declares any)."""
-    if not intents:
+    if not is_vocabulary(intents):
         return
     if message.name not in intents:
         raise ConfigError(where.child("name"), _unknown_intent(message.name, intents))

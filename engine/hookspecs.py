@@ -267,10 +267,12 @@ def rosa_trace_panels() -> dict[str, Any]:
 def rosa_intents() -> dict[str, Any]:
     """Return the intents this plugin can produce: ``{name: rosa.engine.contracts.IntentSpec}``.
 
-    The vocabulary has one owner, a domain file (the speech domain's ``intents:``); the
-    plugins that read it publish it here, and behaviours and plugins read it from the
-    registry instead of copying names.  A scenario step or a guard that names an intent no
-    loaded plugin declares is a load error.  Two plugins may declare the same intent alike.
+    Each intent has one owner: what is said, a domain file (the speech domain's
+    ``intents:``), published by the plugins that read it; a command no sentence says yet,
+    the plugin that carries it out (``put_back``, the cube logic).  Behaviours and plugins
+    read the vocabulary from the registry instead of copying names.  A scenario step or a
+    guard that names an intent no loaded plugin declares is a load error.  Two plugins may
+    declare the same intent alike.
     """
 
 

@@ -16,7 +16,15 @@ from .blackboard import Blackboard
 from .builtins import CORE, CorePlugin
 from .bus import Bus
 from .clock import Clock
-from .contracts import NO_VOCABULARY, check_charts, check_reads, check_trees, collect_fields, collect_intents
+from .contracts import (
+    NO_VOCABULARY,
+    check_charts,
+    check_reads,
+    check_trees,
+    collect_fields,
+    collect_intents,
+    is_vocabulary,
+)
 from .errors import ConfigError, ConfigErrors, PluginError, RosaError, Where
 from .grants import BEHAVIOURS, SCENARIO
 from .messages import MESSAGE_TYPES
@@ -115,7 +123,7 @@ def load_workstation(path: str | Path, clock: Clock, trace: Trace | None = None,
     )
     pw = root.child("plugins", line_of(data, "plugins", root.line))
     loaded.notes = check_reads(host, set(registry.blackboard), pw)
-    if not registry.intents:
+    if not is_vocabulary(registry.intents):
         loaded.notes.append(NO_VOCABULARY)
     _behaviours(loaded, root)
     for i, src in enumerate(data.get("sources") or []):

@@ -1,5 +1,6 @@
-"""Contracts that loading checks: the intent vocabulary (one owner, the speech domain) and
-the blackboard keys plugins read."""
+"""Contracts that loading checks: the intent vocabulary (each intent has one owner: the
+speech domain for what is said, the cube logic for "put everything back") and the blackboard
+keys plugins read."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from rosa.engine.scenario import load_scenario
 from rosa.engine.workstation import load_workstation
 
 DOMAIN = REPO / "plugins/speech/domain/cubes.yaml"
+CUBES = REPO / "scenes/ws1_table.yaml"
 CHART = """
 statechart: main
 initial: idle
@@ -55,15 +57,30 @@ def scenario_error(tmp_path, name: str, entities: str) -> str:
 
 
 def test_a_guard_on_an_intent_speech_cannot_produce_is_refused(tmp_path):
-    msg = error_of(ws_with(tmp_path, "put_bak"))
-    assert "main.yaml:6" in msg and "unknown intent 'put_bak'" in msg
-    assert "did you mean 'put_back'" in msg
+    msg = error_of(ws_with(tmp_path, "pick_plase"))
+    assert "main.yaml:6" in msg and "unknown intent 'pick_plase'" in msg
+    assert "did you mean 'pick_place'" in msg
 
 
 def test_a_guard_on_a_declared_intent_loads(tmp_path):
-    loaded = load_workstation(ws_with(tmp_path, "put_back"), SimClock())
-    assert loaded.registry.intents["put_back"].command
+    loaded = load_workstation(ws_with(tmp_path, "pick_place"), SimClock())
+    assert loaded.registry.intents["pick_place"].command
     assert not loaded.registry.intents["yes"].command
+
+
+def test_put_back_is_the_cube_logics_command(tmp_path):
+    """The speech domain does not say "put everything back" (yet); the cube logic, which
+    carries it out, declares it, so a guard on it loads only where the cube logic is."""
+    assert "unknown intent 'put_back'" in error_of(ws_with(tmp_path, "put_back"))
+    text = WS.replace("plugins:\n", f"plugins:\n  - use: cubes\n    config: {{scene: {CUBES}}}\n")
+    loaded = load_workstation(ws_with(tmp_path, "put_back", text), SimClock())
+    assert loaded.registry.intents["put_back"].command
+    assert loaded.registry.owners["intent:put_back"] == "cubes"
+    # the cube logic alone says nothing of what is said: names go unchecked, and check says so
+    alone = (f"workstation: test\nplugins:\n  - use: cubes\n    config: {{scene: {CUBES}}}\n"
+             "charts: [main.yaml]\n")
+    loaded = load_workstation(ws_with(tmp_path, "stop", alone), SimClock())
+    assert any("intent names are not checked" in n for n in loaded.notes)
 
 
 def test_a_scenario_step_with_an_intent_speech_cannot_produce_is_refused(tmp_path):
@@ -85,16 +102,6 @@ def test_every_shipped_scenario_on_ws1_names_only_intents_speech_produces():
         if path.name == "speech_command.yaml":      # audio, for a workstation with speech
             continue
         load_scenario(path, loaded.registry, loaded.known_events(), loaded.charts)
-
-
-def test_put_everything_back_is_understood_by_voice():
-    from rosa.plugins.speech.domain import load_domain
-    from rosa.plugins.speech.nlu import train
-
-    nlu = train.load(load_domain(DOMAIN))
-    for text in ("put everything back", "put all the cubes back", "please tidy up the table"):
-        assert nlu.understand(text).name == "put_back", text
-    assert nlu.understand("put the black a on the white e").name == "pick_place"
 
 
 def test_a_plugin_reading_a_key_nobody_provides_is_named(tmp_path):

@@ -20,6 +20,7 @@ from typing import Any
 
 from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.actions import ActionSpec
+from rosa.engine.contracts import IntentSpec
 from rosa.engine.messages import CubeAction, CubeMessage, RobotAction, RobotState
 
 from ..scene.scenefile import load_scene_file
@@ -144,6 +145,13 @@ class CubesPlugin:
         self.context.blackboard.set("scene", self.scene.messages())
 
     # -- for behaviours -------------------------------------------------------------
+    @hookimpl
+    def rosa_intents(self) -> dict[str, IntentSpec]:
+        # "put everything back": a command with no cube entities, which the dialogue answers
+        # with put_everything_back.  The cube logic owns it because the speech domain does
+        # not say it yet: its templates moved how unfinished cube commands are heard.
+        return {"put_back": IntentSpec(command=True, adds=True)}
+
     @hookimpl
     def rosa_actions(self) -> dict[str, ActionSpec]:
         return {"put_everything_back": ActionSpec(self._put_back, {"type": "object",

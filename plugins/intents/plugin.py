@@ -1,18 +1,17 @@
 """``IntentsPlugin``: declares the intents of a domain file, for a workstation without speech.
 
-The vocabulary has one owner, the domain file's ``intents:`` (the speech domain,
-``plugins/speech/domain/cubes.yaml``): each intent, its cube ``operation`` and whether it is a
-``command``.  The speech plugin declares the intents of the domain it understands; a
-workstation without a microphone, driven by scenarios that publish intents (WS1), names the
-same file here, so that ``rosa-engine check`` holds its behaviours and scenarios to what
-speech can produce::
+What is said has one owner, the domain file's ``intents:`` (the speech domain,
+``plugins/speech/domain/cubes.yaml``): each intent and its cube ``operation``.  The speech
+plugin declares the intents of the domain it understands; a workstation without a
+microphone, driven by scenarios that publish intents (WS1), names the same file here, so
+that ``rosa-engine check`` holds its behaviours and scenarios to what speech can produce
+(and to the commands other plugins declare, such as the cube logic's ``put_back``)::
 
     plugins:
       - use: intents
         config: {domain: ../plugins/speech/domain/cubes.yaml}
 
-Only the names, operations and ``command`` flags are read; the templates are the speech
-plugin's to check.
+Only the names and operations are read; the templates are the speech plugin's to check.
 """
 
 from __future__ import annotations
@@ -44,7 +43,7 @@ class IntentsPlugin:
         intents = data.get("intents") if isinstance(data, dict) else None
         if not isinstance(intents, dict) or not all(isinstance(v, dict) for v in intents.values()):
             raise PluginError(f"config.domain: {path} has no 'intents:' mapping of intent specs")
-        self.intents = {name: IntentSpec.of(spec.get("operation"), bool(spec.get("command")))
+        self.intents = {name: IntentSpec.of(spec.get("operation"))
                         for name, spec in intents.items()}
 
     @hookimpl

@@ -45,8 +45,8 @@ def command_from(intent: Any, end: float | None = None,
 
 
 def is_cube_op(intent: Any, vocabulary: Mapping[str, Any] | None = None) -> bool:
-    """Whether ``intent`` is a command: the vocabulary (``rosa_intents``, from the speech
-    domain) says so, for a cube operation or "put everything back"; an intent it does not
+    """Whether ``intent`` is a command: the vocabulary (``rosa_intents``) says so, for a cube
+    operation (the speech domain) or "put everything back" (the cube logic); an intent it does not
     name (or with no vocabulary loaded) is one if it carries a source or a destination."""
     if intent is None:
         return False

@@ -141,7 +141,7 @@ class SpeechPlugin:
     @hookimpl
     def rosa_intents(self) -> dict[str, IntentSpec]:
         # what the NLU can say: its domain's intents ("unknown" included, it says that too)
-        return {name: IntentSpec.of(spec.operation, spec.command)
+        return {name: IntentSpec.of(spec.operation)
                 for name, spec in self.domain.intents.items()}
 
     @hookimpl

@@ -61,8 +61,7 @@ SCHEMA = {
         "intents": {"type": "object", "additionalProperties": {
             "type": "object", "additionalProperties": False, "required": ["templates"],
             "properties": {"operation": {"type": "string"}, "pointing": {"enum": list(POINTING)},
-                           "unknown": {"type": "boolean"}, "command": {"type": "boolean"},
-                           "templates": _STRINGS}}},
+                           "unknown": {"type": "boolean"}, "templates": _STRINGS}}},
         "wake_phrases": _STRINGS,
     },
 }
@@ -75,7 +74,6 @@ class IntentSpec:
     operation: str | None = None          # a cube command's operation, else None
     pointing: str = "none"
     unknown: bool = False                 # out-of-domain examples: trains "unknown"
-    command: bool = False                 # a command that is no CubeAction (put everything back)
 
 
 @dataclass
@@ -241,7 +239,7 @@ def load_domain(path: str | Path = DEFAULT_DOMAIN) -> Domain:
                         f"{suggest(op, sorted(operations))}; expected one of: {', '.join(operations)}")
         templates = [parsed(t, "intents", name, "templates", i) for i, t in enumerate(spec["templates"])]
         intents[name] = IntentSpec(name, templates, op, spec.get("pointing", "none"),
-                                   bool(spec.get("unknown", False)), bool(spec.get("command", False)))
+                                   bool(spec.get("unknown", False)))
     for where_keys, node in _all_nodes(data, rules, intents):
         for ref in names(node, "ref"):
             if ref not in rules:

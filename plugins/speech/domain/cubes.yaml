@@ -22,10 +22,6 @@
 # Intents with an `operation` are cube commands: the entities are the paper's CubeAction
 # form {source, destination} (5.3.3), each {letter, color, position}; `defaults` fill in what
 # the sentence leaves implicit (picking puts the cube into the gripper, [0, 0, -1]).
-# `command: true` marks a command that is no CubeAction (put everything back): the dialogue
-# takes it as a command, with no entities.  This file is the one list of intents: the
-# speech and intents plugins publish it (rosa_intents), and `rosa-engine check` refuses a
-# behaviour or scenario that names an intent it does not declare.
 domain: cubes
 language: en-us
 
@@ -355,17 +351,6 @@ intents:
                 "that is it for today", "thanks bye", "/0.3/ bye for now", "/0.3/ sign off", "/0.3/ end my session",
                 "/0.3/ i have to go", "/0.3/ time to go", "/0.3/ i am done for today", "/0.3/ goodbye robot",
                 "/0.3/ that is all for today", "/0.3/ please log me out"]
-
-  put_back:                              # every cube back where it began (the cube logic)
-    command: true
-    templates: ["put everything back", "put it all back", "put all the cubes back",
-                "put the cubes back", "put all the blocks back", "put the blocks back",
-                "put everything back where it was", "put the cubes back where they were",
-                "[<polite>] put everything back [<thanks>]", "reset the table", "reset the cubes",
-                "tidy up", "tidy up the table", "clean up the table", "start over",
-                "/0.3/ put everything back in its place", "/0.3/ put all the cubes back in their places",
-                "/0.3/ move everything back", "/0.3/ move all the cubes back", "/0.3/ back to the start",
-                "/0.3/ clean up", "/0.3/ tidy the table"]
 
   # -- out of domain: trains the understanding to say `unknown` ------------------------
   unknown:
