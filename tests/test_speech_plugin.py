@@ -54,6 +54,7 @@ def heard(tmp_path: Path, script: list[tuple[float, str, object]], seconds: floa
     return got, engine, recorder
 
 
+@pytest.mark.slow
 def test_a_spoken_wake_word_and_command_become_wake_word_utterances_and_intent(tmp_path):
     got, engine, _ = heard(tmp_path, [(0.5, "audio_file", AudioFile("hey_rosa.wav")),
                                       (2.5, "audio_file", AudioFile("move_the_black_s_over_there.wav"))], 7.0)
@@ -74,6 +75,7 @@ def test_a_spoken_wake_word_and_command_become_wake_word_utterances_and_intent(t
     assert engine.host.status["speech"] == "ok"
 
 
+@pytest.mark.slow
 def test_the_same_audio_gives_the_same_messages_at_the_same_times(tmp_path):
     script = [(0.3, "audio_file", AudioFile("hey_rosa.wav")), (2.0, "audio_file", AudioFile("yes.wav"))]
     first, _, _ = heard(tmp_path / "a", script, 4.0)
@@ -91,6 +93,7 @@ def test_injected_text_is_understood_without_audio(tmp_path):
     assert [m.text for _, topic, m in got if topic == "utterance"] == ["give me the block"]
 
 
+@pytest.mark.slow
 def test_while_the_robot_speaks_the_microphone_hears_nothing(tmp_path):
     script = [(0.2, "say", Say(text="Please tell me which cube you mean, the black one or the white one")),
               (0.3, "audio_file", AudioFile("hey_rosa.wav"))]
@@ -158,6 +161,7 @@ def test_an_unknown_tts_voice_in_the_config_is_refused_in_one_sentence(tmp_path)
     assert "espeak-ng has no voice 'martian'" in engine.host.status["speech"]
 
 
+@pytest.mark.slow
 def test_on_the_wall_clock_a_worker_thread_hears_the_audio(tmp_path):
     from rosa.engine.clock import WallClock
     from rosa.engine.loop import Engine
