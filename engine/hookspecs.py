@@ -19,7 +19,7 @@ with one is refused when it is loaded; no hook is ``firstresult``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
@@ -54,6 +54,13 @@ class PluginContext(Protocol):
     def simulated(self) -> bool:
         """The clock is simulated (a scenario, ``check``): time moves only when the loop
         advances it, so a plugin does inline what its threads do live."""
+        ...
+
+    @property
+    def intents(self) -> Mapping[str, Any]:
+        """The intent vocabulary the loaded plugins declare (:func:`rosa_intents`):
+        ``{name: rosa.engine.contracts.IntentSpec}``, filled once every plugin is configured;
+        read it when a message comes, never copy names."""
         ...
 
     def path(self, value: str) -> Path:
@@ -252,3 +259,33 @@ def rosa_user_files(user_id: int) -> list[Any]:
 @hookspec
 def rosa_trace_panels() -> dict[str, Any]:
     """Return panels for the live view: ``{title: callable() -> rich renderable}``."""
+
+
+# -- contracts: what a plugin produces and what it needs (checked while loading) --------
+
+@hookspec
+def rosa_intents() -> dict[str, Any]:
+    """Return the intents this plugin can produce: ``{name: rosa.engine.contracts.IntentSpec}``.
+
+    Each intent has one owner: what is said, a domain file (the speech domain's
+    ``intents:``), published by the plugins that read it; a command no sentence says yet,
+    the plugin that carries it out (``put_back``, the cube logic).  Behaviours and plugins
+    read the vocabulary from the registry instead of copying names.  A scenario step or a
+    guard that names an intent no loaded plugin declares is a load error.  Two plugins may
+    declare the same intent alike.
+    """
+
+
+@hookspec
+def rosa_intent_fields() -> list[str]:
+    """Return expression paths whose value is an intent name, such as ``"pending.op"``
+    (a command the dialogue keeps), so that ``pending.op == 'x'`` is checked like
+    ``intent.name == 'x'``."""
+
+
+@hookspec
+def rosa_reads() -> dict[str, bool]:
+    """Return the blackboard keys this plugin reads and does not declare itself:
+    ``{key: needed}``.  A needed key that neither the workstation, a topic nor another
+    plugin's :func:`rosa_blackboard` provides is a load error naming this plugin; a key
+    that is not needed only goes without (``rosa-engine check`` says so)."""
