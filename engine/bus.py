@@ -16,19 +16,11 @@ from typing import Any, Protocol
 
 from .errors import RosaError
 from .grants import Grants
+from .limits import DRAIN_LIMIT, QUEUE_LIMIT
 from .messages import Message
 
 Subscriber = Callable[[str, Any], None]
 Refused = Callable[[str, str, str], None]     # (topic, source, reason)
-
-QUEUE_LIMIT = 10_000
-"""Messages that may wait on the bus.  A live workstation has a few dozen per tick; a queue
-this long means a source floods it, and what it adds past the limit is dropped (counted,
-and traced once per tick by the loop), except stops, which are never dropped."""
-
-DRAIN_LIMIT = 500
-"""Messages delivered by one drain, so that a burst is spread over ticks instead of
-stopping the loop (each message is a blackboard write, a trace event and chart events)."""
 
 
 class BusError(RosaError):

@@ -7,7 +7,7 @@ other publisher is refused and the refusal is traced with its source.  Two excep
 safety beats authorisation: a message the topic's declaration calls a *stop* (``robot_action``
 with mode ``abort``) is accepted from anyone, and it is never dropped by a full queue.
 
-Publishers are named as the bus sees them (:attr:`Publisher`):
+Publishers are named from the source the bus is given (:func:`publisher_of`):
 
 - ``behaviours`` — any statechart or behaviour tree of the workstation (sources ``chart:*``,
   ``tree:*``): the session acts for the signed-in user;
@@ -28,7 +28,6 @@ from typing import Any
 
 BEHAVIOURS = "behaviours"
 SCENARIO = "scenario"
-ENGINE = "engine"
 
 Stop = Callable[[Any], bool]
 
