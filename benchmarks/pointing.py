@@ -54,6 +54,7 @@ import harness  # noqa: E402
 from harness import progress, verdict  # noqa: E402
 from rosa.engine.messages import KINECT_JOINTS  # noqa: E402
 from rosa.plugins.gesture.filters import OneEuroParams, Smoother  # noqa: E402
+from rosa.plugins.gesture.hold import HoldParams, SteadyHold  # noqa: E402
 from rosa.plugins.gesture.kinematic import (  # noqa: E402
     FOREARM_JOINTS,
     KinectNoise,
@@ -91,6 +92,9 @@ CAMERA_FILTERS = [OneEuroParams(mc, b, 1.0, med) for med, mc, b
 CAMERA_ANCHORS = [None, *(OneEuroParams(mc, 0.0, 1.0, 5) for mc in (0.1, 0.3, 1.0))]
 CAMERA_MARGINS = (0.3, 0.45)
 CAMERA_DWELLS = (1.0, 1.5)
+# the steady hold on top of the camera's choice (choose_camera's second stage)
+CAMERA_HOLDS = [HoldParams(drift=d, threshold=h, settle=n) for d, h, n
+                in itertools.product((0.5, 1.0), (5.0, 8.0, 12.0), (4, 10, 20))]
 
 
 @dataclass(frozen=True)
@@ -157,12 +161,17 @@ def noisy(poses: list[dict], frames: int, shape: tuple[int, ...], kn: KinectNois
     return joints, land + j
 
 
-def smooth(points: np.ndarray, params: OneEuroParams | None) -> np.ndarray:
-    if params is None:
+def smooth(points: np.ndarray, params: OneEuroParams | None, hold: HoldParams | None = None) -> np.ndarray:
+    """``points`` (frames, ..., k) through the filter and the steady hold, as the plugin's
+    :class:`~rosa.plugins.gesture.pointer.Pointer` runs them."""
+    if params is None and hold is None:
         return points
-    f, out = Smoother(params), np.empty_like(points)
+    f = Smoother(params) if params is not None else None
+    h = SteadyHold(hold) if hold is not None else None
+    out = np.empty_like(points)
     for k in range(len(points)):
-        out[k] = f(points[k], k * DT)
+        v = f(points[k], k * DT) if f is not None else points[k]
+        out[k] = h(points[k], k * DT, v) if h is not None else v
     return out
 
 
@@ -179,7 +188,8 @@ def anchored_ray(method: str, joints: dict, hands: np.ndarray | None, anchor: On
 # -- the 13-dot test ---------------------------------------------------------------------
 
 def dot_points(method: str, split: str, condition: str, strategy: str, params: OneEuroParams | None,
-               quick: bool, kn: PoseJitter | None = None, anchor: OneEuroParams | None = None) -> np.ndarray:
+               quick: bool, kn: PoseJitter | None = None, anchor: OneEuroParams | None = None,
+               hold: HoldParams | None = None) -> np.ndarray:
     """Plane points (seeds, frames 30, targets, 2) of the evaluated second; ``kn``: the noise
     instead of ``condition``'s."""
     person = Person(0.0, 0.0, floor=0.0, yaw=90.0)
@@ -189,7 +199,7 @@ def dot_points(method: str, split: str, condition: str, strategy: str, params: O
         joints, hands = noisy(poses, 60, (len(poses),), kn or noise(condition), seed,
                               method == "index_finger")
         hit, _ = hit_plane(*anchored_ray(method, joints, hands, anchor), *PLANE)
-        out.append(smooth(hit[..., [0, 2]], params)[30:])
+        out.append(smooth(hit[..., [0, 2]], params, hold)[30:])
     return np.array(out)
 
 
@@ -273,10 +283,10 @@ def table_lanes(split: str, condition: str, method: str, quick: bool, kn: PoseJi
 
 
 def table_cells(lanes: Lanes, method: str, params: OneEuroParams | None,
-                anchor: OneEuroParams | None = None) -> np.ndarray:
+                anchor: OneEuroParams | None = None, hold: HoldParams | None = None) -> np.ndarray:
     """The smoothed spot in grid units, (frames, lanes, 2)."""
     hit, _ = hit_plane(*anchored_ray(method, lanes.joints, None, anchor))
-    return smooth(hit[..., :2], params) / GRID.cell
+    return smooth(hit[..., :2], params, hold) / GRID.cell
 
 
 def score_table(lanes: Lanes, xy: np.ndarray, margin: float, dwell: float) -> dict:
@@ -311,8 +321,8 @@ def score_table(lanes: Lanes, xy: np.ndarray, margin: float, dwell: float) -> di
 
 
 def run_table(lanes: Lanes, method: str, params: OneEuroParams | None, margin: float, dwell: float,
-              anchor: OneEuroParams | None = None) -> dict:
-    return score_table(lanes, table_cells(lanes, method, params, anchor), margin, dwell)
+              anchor: OneEuroParams | None = None, hold: HoldParams | None = None) -> dict:
+    return score_table(lanes, table_cells(lanes, method, params, anchor, hold), margin, dwell)
 
 
 # -- choosing on dev, reporting on test ----------------------------------------------------
@@ -367,7 +377,9 @@ POSE_STATS = {"median": "typical joint", "p90": "unsure arm"}
 def choose_camera(lanes: Lanes, method: str) -> dict:
     """The camera source's filter, anchor, hysteresis and dwell, on the dev table with the
     pose model's typical jitter: the most cells selected right, then the fewest cell changes
-    in a hold, then the quickest (p95 beyond the dwell)."""
+    in a hold, then the quickest (p95 beyond the dwell).  Then, with that filter and anchor,
+    the steady hold (``CAMERA_HOLDS``, with each hysteresis and dwell), kept only if it does
+    better by the same order."""
     best, tried = None, 0
     for anchor in CAMERA_ANCHORS:
         for params in CAMERA_FILTERS:
@@ -381,7 +393,17 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
                     best = (key, PointingConfig(ray=method, filter=params, hysteresis=margin, dwell=dwell,
                                                 anchor=anchor), t)
     assert best is not None
-    return {"config": best[1], "dev": best[2], "tried": tried}
+    unheld = best
+    for hold in CAMERA_HOLDS:
+        progress(f"camera, dev: steady hold {hold} ...")
+        xy = table_cells(lanes, method, unheld[1].filter, unheld[1].anchor, hold)
+        for margin, dwell in itertools.product(CAMERA_MARGINS, CAMERA_DWELLS):
+            tried += 1
+            t = score_table(lanes, xy, margin, dwell)
+            key = (-t["ok"], t["changes"], round(t["p95"] - dwell, 2))
+            if key < best[0]:
+                best = (key, replace(unheld[1], hysteresis=margin, dwell=dwell, hold=hold), t)
+    return {"config": best[1], "dev": best[2], "tried": tried, "unheld": unheld[1]}
 
 
 def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
@@ -399,7 +421,7 @@ def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
         lanes = {split: table_lanes(split, "pose", method, quick, kn[split]) for split in ("dev", "test")}
         if camera is None:           # chosen with the typical joint's jitter, the first stat
             camera = choose_camera(lanes["dev"], method)
-        settings = {"kinect": kinect, "camera": camera["config"]}
+        settings = {"kinect": kinect, "unheld": camera["unheld"], "camera": camera["config"]}
         for m in POSE_METHODS:
             progress(f"13-dot test, pose jitter ({stat}): {m} ...")
             for split in ("dev", "test"):
@@ -407,12 +429,12 @@ def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
                     dot_points(m, split, "pose", "arm", None, quick, kn[split]))
                 for name, c in settings.items():
                     dots[stat, m, split, name] = spread_accuracy(
-                        dot_points(m, split, "pose", "arm", c.filter, quick, kn[split], c.anchor))
+                        dot_points(m, split, "pose", "arm", c.filter, quick, kn[split], c.anchor, c.hold))
         for split in ("dev", "test"):
             progress(f"table, pose jitter ({stat}), {split} ...")
             for name, c in settings.items():
                 table[stat, split, name] = run_table(lanes[split], method, c.filter, c.hysteresis, c.dwell,
-                                                     c.anchor)
+                                                     c.anchor, c.hold)
     assert camera is not None
     return {"figures": figures, "dots": dots, "table": table, "camera": camera}
 
@@ -507,7 +529,8 @@ def pose_rows(r: dict) -> list[harness.Row]:
                     "; ".join(f"{sp} {_mm(f[sp]['own']['ends'][stat])}; "
                               f"{_mm(f[sp]['own']['forearm'][stat])}; {_mm(f[sp]['common'][stat])}"
                               for sp in ("dev", "test")), "-", "info"))
-    kinds = {"raw": "raw", "kinect": "Kinect's settings", "camera": "camera's settings"}
+    kinds = {"raw": "raw", "kinect": "Kinect's settings", "unheld": "camera's One Euro alone",
+             "camera": "camera's settings" + (", steady hold" if posed["camera"]["config"].hold else "")}
     for stat, what in POSE_STATS.items():
         for method in POSE_METHODS:
             for kind, label in kinds.items():
@@ -520,7 +543,8 @@ def pose_rows(r: dict) -> list[harness.Row]:
                             f"dev {_cm(dev, 0)} / test {_cm(test, 0)} cm", target, result))
         for kind, label in list(kinds.items())[1:]:
             dv, t = posed["table"][stat, "dev", kind], posed["table"][stat, "test", kind]
-            dwell = (posed["camera"]["config"] if kind == "camera" else r["defaults"]).dwell
+            dwell = {"camera": posed["camera"]["config"], "unheld": posed["camera"]["unheld"]}.get(
+                kind, r["defaults"]).dwell
             name = f"table, pose jitter ({what}), {c['method']}, {label}"
             out += [
                 (f"{name}: selections right", f"dev {dv['ok']}/{dv['trials']} / test {t['ok']}/{t['trials']}",
@@ -540,17 +564,22 @@ def camera_notes(r: dict) -> list[str]:
     if isinstance(posed, str):
         return []
     cam = posed["camera"]
-    k, f, a = cam["config"], cam["config"].filter, cam["config"].anchor
+    k, f, a, h = cam["config"], cam["config"].filter, cam["config"].anchor, cam["config"].hold
+    u = cam["unheld"]
     anchor = "none" if a is None else (f"running median of {a.median}, One Euro min_cutoff "
                                        f"{a.min_cutoff:g} Hz, beta {a.beta:g}")
+    hold = "none" if h is None else (f"CUSUM drift {h.drift:g}, threshold {h.threshold:g} noise deviations, "
+                                     f"settle {h.settle} samples, noise from {h.memory} differences, "
+                                     f"clip {h.clip:g}")
     same = (CAMERA_POINTING.filter, CAMERA_POINTING.anchor, CAMERA_POINTING.hysteresis,
-            CAMERA_POINTING.dwell) == (f, a, k.hysteresis, k.dwell)
+            CAMERA_POINTING.dwell, CAMERA_POINTING.hold) == (f, a, k.hysteresis, k.dwell, h)
     return [
         f"camera source chosen on the dev table with the typical joint's pose jitter ({cam['tried']} "
-        f"filter, anchor, hysteresis and dwell sets tried): table point running median of {f.median}, "
+        f"filter, anchor, hysteresis, dwell and hold sets tried): table point running median of {f.median}, "
         f"One Euro min_cutoff {f.min_cutoff:g} Hz, beta {f.beta:g}; shoulder anchor {anchor}; hysteresis "
         f"{k.hysteresis:g} cell (under 0.5, so that a neighbouring cell stays reachable); "
-        f"dwell {k.dwell:g} s",
+        f"dwell {k.dwell:g} s; steady hold {hold} ({len(CAMERA_HOLDS)} holds tried on that filter and "
+        f"anchor; the One Euro filter alone chose hysteresis {u.hysteresis:g}, dwell {u.dwell:g} s)",
         "camera defaults (rosa.plugins.gesture.pointer.CAMERA_POINTING): "
         + ("the dev choice" if same else "NOT the dev choice: update them"),
     ]

@@ -25,6 +25,7 @@ import numpy as np
 from rosa.plugins.scene.grid import Grid
 
 from .filters import OneEuroParams, Smoother
+from .hold import HoldParams, SteadyHold
 from .rays import SIDES, Joints, hit_plane, joint_name, ray
 from .spot import Cells, Dwell
 
@@ -42,13 +43,15 @@ class PointingConfig:
     lost: float = 0.3             # seconds without pointing that keep the dwell going
     margin: float = 0.5           # cells beyond the grid's edge that still count as the table
     anchor: OneEuroParams | None = None   # the shoulder's own filter (None: the ray as it is)
+    hold: HoldParams | None = None        # the steady hold's mean while the point holds still
 
 
-# a camera's bodies (MediaPipe Pose): filter, hysteresis, dwell and anchor chosen by
-# benchmarks/pointing.py on its dev split with the pose model's measured keypoint jitter
+# a camera's bodies (MediaPipe Pose): filter, hysteresis, dwell, anchor and steady hold chosen
+# by benchmarks/pointing.py on its dev split with the pose model's measured keypoint jitter
 CAMERA_POINTING = PointingConfig(
     filter=OneEuroParams(min_cutoff=0.1, beta=0.5, d_cutoff=1.0, median=5), hysteresis=0.3,
-    dwell=1.0, anchor=OneEuroParams(min_cutoff=0.1, beta=0.0, d_cutoff=1.0, median=5))
+    dwell=1.0, anchor=OneEuroParams(min_cutoff=0.1, beta=0.0, d_cutoff=1.0, median=5),
+    hold=HoldParams(drift=0.5, threshold=8.0, settle=20))
 
 
 @dataclass(frozen=True)
@@ -78,6 +81,7 @@ class Pointer:
     def __init__(self, config: PointingConfig, grid: Grid) -> None:
         self.config, self.grid = config, grid
         self.filter = Smoother(config.filter) if config.filter is not None else None
+        self.hold = SteadyHold(config.hold) if config.hold is not None else None
         self.cells = Cells(config.hysteresis)
         self.dwell = Dwell(config.dwell)
         self.anchors = {side: Smoother(config.anchor) for side in SIDES} if config.anchor else {}
@@ -88,6 +92,8 @@ class Pointer:
     def reset(self) -> None:
         if self.filter is not None:
             self.filter.reset()
+        if self.hold is not None:
+            self.hold.reset()
         self.cells.reset()
         self.dwell.reset()
         self.side = None
@@ -130,9 +136,11 @@ class Pointer:
             self.reset()
             self.side = side
         self.seen = now
-        xy = hits[side][:2]
+        raw = xy = hits[side][:2]
         if self.filter is not None:
             xy = self.filter(xy, now)
+        if self.hold is not None:
+            xy = self.hold(raw, now, xy)
         cell_arr = self.cells(np.asarray(self.grid.from_table(float(xy[0]), float(xy[1]))))
         cell = (int(cell_arr[0]), int(cell_arr[1]))
         if paused:
