@@ -12,6 +12,7 @@ from rosa.engine.errors import ConfigError
 from rosa.engine.messages import KINECT_JOINTS
 from rosa.plugins.gesture.config import settings
 from rosa.plugins.gesture.filters import OneEuroParams
+from rosa.plugins.gesture.hold import HoldParams
 from rosa.plugins.gesture.kinematic import KinectNoise, Person, corrected_aim, to_body
 from rosa.plugins.gesture.pointer import CAMERA_POINTING, Pointer, PointingConfig
 from rosa.plugins.gesture.recording import RecordingError, read_recording, write_recording
@@ -116,6 +117,9 @@ def test_a_camera_source_gets_the_camera_settings_and_a_config_key_still_wins():
     assert mine.dwell == 2.0 and mine.anchor is None and mine.hysteresis == CAMERA_POINTING.hysteresis
     assert mine.filter == OneEuroParams(**{**CAMERA_POINTING.filter.__dict__, "median": 1})
     assert settings({"anchor": {"min_cutoff": 0.2}}).pointing.anchor == OneEuroParams(min_cutoff=0.2)
+    assert camera.hold == CAMERA_POINTING.hold and settings({}).pointing.hold is None
+    assert settings({"source": 0, "hold": False}).pointing.hold is None
+    assert settings({"hold": {"threshold": 5}}).pointing.hold == HoldParams(threshold=5.0)
 
 
 # -- the recording format ---------------------------------------------------------------

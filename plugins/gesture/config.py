@@ -21,6 +21,8 @@
         hysteresis: 0.4             # cells a spot must go past a cell's edge to leave it
         anchor: false               # or a filter like filter's: the shoulder smoothed on its
                                     # own moves the ray (a camera's whole-body shift)
+        hold: false                 # or {drift, threshold, settle, memory, clip}: the steady
+                                    # hold's mean while the point holds still (hold.py)
         hand_states: [finger]       # hand states that point (Kinect "lasso" is finger)
         extended: 0.9               # or, with no hand state, an arm this straight
         stop: {hold: 0.3, above: 0.1}   # both hands up; false: no stop gesture
@@ -31,7 +33,7 @@ camera side's settings are those of :class:`~.camera.CameraSettings` and
 :class:`~.finder.FinderSettings`.  The defaults (:class:`~.pointer.PointingConfig`) of
 ``ray``, ``filter`` and ``hysteresis`` are the ones ``benchmarks/pointing.py`` chose on its
 dev split with Kinect noise.  With a camera ``source`` (or ``depth``) the defaults of
-``filter``, ``hysteresis``, ``dwell`` and ``anchor`` are :data:`~.pointer.CAMERA_POINTING`,
+``filter``, ``hysteresis``, ``dwell``, ``anchor`` and ``hold`` are :data:`~.pointer.CAMERA_POINTING`,
 chosen there with the pose model's measured jitter: the same keys set in the config win.
 """
 
@@ -43,6 +45,7 @@ from typing import Any
 from .camera import CameraSettings
 from .filters import OneEuroParams
 from .finder import FinderSettings
+from .hold import HoldParams
 from .pointer import CAMERA_POINTING, PointingConfig
 from .rays import METHODS
 from .stop import StopGesture
@@ -53,6 +56,10 @@ FILTER = {"type": "object", "additionalProperties": False,
           "properties": {"min_cutoff": POSITIVE, "beta": {"type": "number", "minimum": 0},
                          "d_cutoff": POSITIVE,
                          "median": {"type": "integer", "minimum": 1, "maximum": 15, "multipleOf": 1}}}
+HOLD = {"type": "object", "additionalProperties": False,
+        "properties": {"drift": {"type": "number", "minimum": 0}, "threshold": POSITIVE, "clip": POSITIVE,
+                       "settle": {"type": "integer", "minimum": 1},
+                       "memory": {"type": "integer", "minimum": 5}}}
 SCHEMA: dict[str, Any] = {
     "type": "object", "additionalProperties": False,
     "properties": {
@@ -91,6 +98,9 @@ SCHEMA: dict[str, Any] = {
         "anchor": {"oneOf": [{"const": False}, FILTER],
                    "description": "the shoulder smoothed on its own moves the ray: a whole-body "
                                   "shift from frame to frame leaves it (false: the ray as it is)"},
+        "hold": {"oneOf": [{"const": False}, HOLD],
+                 "description": "while the point holds still, the mean of its samples since it stopped; "
+                                "a CUSUM on them ends the hold when it moves (false: the filter alone)"},
         "dwell": {"type": "number", "minimum": 0, "description": "seconds on a cell to select it"},
         "hysteresis": {"type": "number", "minimum": 0, "maximum": 2,
                        "description": "cells past a cell's edge before the spot leaves it"},
@@ -132,6 +142,7 @@ def settings(config: dict[str, Any]) -> GestureSettings:
     pointing = PointingConfig(
         ray=config.get("ray", d.ray), filter=_filter(config.get("filter", {}), d.filter),
         anchor=_filter(config.get("anchor", {}), d.anchor), dwell=float(config.get("dwell", d.dwell)),
+        hold=_hold(config.get("hold", {}), d.hold),
         hysteresis=float(config.get("hysteresis", d.hysteresis)),
         hand_states=tuple(config.get("hand_states", d.hand_states)),
         extended=float(config.get("extended", d.extended)), lost=float(config.get("lost", d.lost)))
@@ -148,6 +159,14 @@ def _filter(raw: dict | bool, default: OneEuroParams | None) -> OneEuroParams | 
     if raw is False or (default is None and not raw):
         return None
     return OneEuroParams(**{**(default or OneEuroParams()).__dict__, **dict(raw or {})})
+
+
+def _hold(raw: dict | bool, default: HoldParams | None) -> HoldParams | None:
+    """The steady hold's settings: false none, else the given keys over ``default``'s (or, with
+    no default, :class:`HoldParams`'s)."""
+    if raw is False or (default is None and not raw):
+        return None
+    return HoldParams(**{**(default or HoldParams()).__dict__, **dict(raw or {})})
 
 
 def camera_settings(config: dict[str, Any]) -> CameraSettings:
