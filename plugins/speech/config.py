@@ -16,8 +16,8 @@ DEFAULTS: dict[str, dict[str, Any]] = {
             "pre_roll": 0.3, "hangover": 0.09, "silence": 0.5, "quick_silence": 0.09,
             "go_on": 0.5, "go_on_max": 0.21, "pause": 0.33, "pause_max": 0.12, "max_length": 10.0,
             "min_voiced": 0.12, "complete_confidence": 0.7},
-    "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
-            "decoder": {}},
+    "stt": {"engine": "pocketsphinx", "model": "domain", "partial_every": 0.3, "dither": 100.0,
+            "denoise": 2.5, "nbest": 20, "decoder": {}, "model_dir": None, "beam": 5, "threads": 0},
     "nlu": {"min_confidence": 0.45},
     "adapt": {"online": True, "every": 10, "min_confidence": 0.8},
     "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
@@ -78,7 +78,17 @@ SCHEMA: dict[str, Any] = {
                                      "it on the B\"), in words of the speaker's pace; at most "
                                      "go_on_max seconds, at least the hangover"}}},
         "stt": {"type": "object", "additionalProperties": False, "properties": {
-            "model": {"enum": ["domain", "grammar", "general"]},
+            "engine": {"enum": ["pocketsphinx", "whisper"],
+                       "description": "pocketsphinx (default, bundled) or whisper (optional: the "
+                                      "whisper extra and a model folder, stt.model_dir)"},
+            "model_dir": {"type": "string", "minLength": 1,
+                          "description": "whisper: the folder of a CTranslate2 Whisper model "
+                                         "(model.bin, config.json, tokenizer.json)"},
+            "beam": {"type": "integer", "minimum": 1, "description": "whisper: beam size"},
+            "threads": {"type": "integer", "minimum": 0,
+                        "description": "whisper: CPU threads, 0 for CTranslate2's own choice"},
+            "model": {"enum": ["domain", "grammar", "general"],
+                      "description": "pocketsphinx's language model"},
             "partial_every": _SECONDS, "dither": _SECONDS,
             "nbest": {"type": "integer", "minimum": 0,
                       "description": "next best guesses the NLU may pick a whole command from"},

@@ -192,6 +192,8 @@ class SpeechPipeline:
             return
         if self.checked or self.ep.kept:   # the recogniser has not heard all of the hangover
             return
+        if not self.stt.peeks:            # a decode per pause costs more than the long silence
+            return
         self.checked = True
         text, _ = self._best(self.stt.peek(), pausing=True)
         heard, rest = strip_phrase(self.wake.phrase, text)
@@ -304,7 +306,14 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
                                "quick_silence", "max_length")}))
-    recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"), stt["nbest"])
+    recognizer: Recognizer
+    if stt["engine"] == "whisper":
+        from .whisper import DomainWords, WhisperRecognizer, load_model
+        recognizer = WhisperRecognizer(load_model(stt["model_dir"], stt["threads"]),
+                                       DomainWords.load(understand.domain), letters, stt["beam"])
+    else:
+        recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"),
+                                            stt["nbest"])
     detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig.of(c), CommandEnd(understand, Pauses.of(vad)))

@@ -10,7 +10,8 @@ Config (every key optional; defaults in :mod:`.config`)::
           letters: auto                 # the letters of the cubes in the scene
           wake: {phrase: hey rosa, detector: grammar, listen: 6}
           vad: {engine: silero, hangover: 0.09, silence: 0.5, max_length: 10}
-          stt: {model: domain}          # domain | grammar | general
+          stt: {model: domain}          # pocketsphinx's LM: domain | grammar | general
+          # stt: {engine: whisper, model_dir: models/whisper-tiny.en}   # optional, see whisper.py
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
           voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)
           adapt: {online: true, every: 10, min_confidence: 0.8}
@@ -67,6 +68,7 @@ from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
 from .tts import MicGate, Speaker
 from .voices import default_folder, learn, learn_on, protect, user_files, voice_file
+from .whisper import WhisperMissing
 
 
 class SpeechPlugin:
@@ -199,7 +201,7 @@ class SpeechPlugin:
                     raise
                 context.log(f"{exc}; the robot stays silent")   # hearing still works
         cache = context.path(self.config["cache"]) if "cache" in self.config else None
-        self.pipeline = assemble(c, self.nlu, self._letters(), self.gate, context.publish, cache)
+        self.pipeline = self._assemble(cache)
         self.pipeline.refused = lambda text, why: context.log(f"speech: not a command: '{text}': {why}")
         if self.config.get("source", "wav") == "microphone" and context.scripted:
             context.log("speech: the microphone is not opened in a scenario (it scripts what is "
@@ -211,6 +213,19 @@ class SpeechPlugin:
             self.stopping.clear()
             self.worker = threading.Thread(target=self._work, name="rosa-speech", daemon=True)
             self.worker.start()
+
+    def _assemble(self, cache: Path | None) -> SpeechPipeline:
+        """The pipeline of the config; if Whisper was asked for and its package or model folder
+        is missing, one sentence says so and pocketsphinx recognises instead."""
+        c, stt = self.c, self.c["stt"]
+        if stt["engine"] == "whisper" and stt["model_dir"]:
+            c = {**c, "stt": {**stt, "model_dir": str(self.context.path(stt["model_dir"]))}}
+        try:
+            return assemble(c, self.nlu, self._letters(), self.gate, self.context.publish, cache)
+        except WhisperMissing as exc:
+            self._survive(SpeechError(f"speech: {exc}; recognising with pocketsphinx instead"))
+            c = {**c, "stt": {**c["stt"], "engine": "pocketsphinx"}}
+            return assemble(c, self.nlu, self._letters(), self.gate, self.context.publish, cache)
 
     def _work(self) -> None:
         """Live: hear what has arrived, every 10 ms, off the engine loop."""
@@ -318,8 +333,8 @@ class SpeechPlugin:
                 path = None
         with self.lock:
             self.pipeline.use_voice(path, reload=reload)
-            self.pipeline.on_command = self._heard_command if user is not None and self.c["adapt"]["online"] \
-                else None
+            online = self.c["adapt"]["online"] and self.pipeline.stt.adapts   # Whisper is never adapted
+            self.pipeline.on_command = self._heard_command if user is not None and online else None
             if self.learning is not None and self.learning[0] != user:
                 self.learning = None
         if path is not None and not reload:

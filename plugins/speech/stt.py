@@ -57,6 +57,11 @@ def dithered(samples: np.ndarray, amount: float, rng: np.random.Generator) -> by
 
 
 class Recognizer(Protocol):
+    """pocketsphinx (:class:`PocketsphinxRecognizer`) or Whisper (:mod:`.whisper`)."""
+
+    adapts: bool                        # whether use_voice changes what it hears
+    peeks: bool                         # whether a decode at each pause is cheap (endpointing)
+
     def start(self) -> None: ...
     def feed(self, samples: np.ndarray) -> None: ...
     def partial(self) -> str: ...
@@ -69,6 +74,9 @@ class Recognizer(Protocol):
 
 class PocketsphinxRecognizer:
     """One decoder, one segment at a time; cepstral normalisation carries over segments."""
+
+    adapts = True
+    peeks = True
 
     def __init__(self, vocab: Vocabulary | None, model: str = "domain", dither: float = 100.0,
                  options: dict[str, object] | None = None, nbest: int = 20) -> None:
