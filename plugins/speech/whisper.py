@@ -50,10 +50,6 @@ class WhisperMissing(SpeechError):
 
 def load_model(model_dir: str | Path | None, threads: int = 0) -> Any:
     """The CTranslate2 Whisper model in ``model_dir``, on the CPU, 8-bit."""
-    try:
-        from faster_whisper import WhisperModel
-    except ImportError:
-        raise WhisperMissing(f"stt.engine whisper needs the package faster-whisper: {EXTRA}") from None
     if not model_dir:
         raise WhisperMissing("stt.engine whisper needs stt.model_dir: the folder of a CTranslate2 "
                              "Whisper model (model.bin, config.json, tokenizer.json)")
@@ -65,6 +61,10 @@ def load_model(model_dir: str | Path | None, threads: int = 0) -> Any:
     if lacking:
         raise WhisperMissing(f"stt.model_dir {folder}: not a CTranslate2 Whisper model, it lacks "
                              f"{', '.join(lacking)}")
+    try:
+        from faster_whisper import WhisperModel
+    except ImportError:
+        raise WhisperMissing(f"stt.engine whisper needs the package faster-whisper: {EXTRA}") from None
     try:
         return WhisperModel(str(folder), device="cpu", compute_type="int8", cpu_threads=threads,
                             local_files_only=True)
