@@ -15,9 +15,10 @@ Whisper decodes a whole segment at once, with its 30 s encoder window whatever t
 length, so a decode at every pause, as the end-of-command policy asks of pocketsphinx, would
 queue the audio behind it: with Whisper a segment ends at the long silence (``vad.silence``)
 and is decoded once.  :meth:`WhisperRecognizer.peek` decodes all the audio so far and
-:meth:`WhisperRecognizer.finish` reuses that decode when no audio came after it; the partial
-transcript is the last decode.  Decoding is a beam search at temperature 0 only, so the same
-audio gives the same text.  It is not adapted to a person's voice.
+:meth:`WhisperRecognizer.finish` reuses that decode when no audio came after it.  There is
+no running hypothesis, so no partial words appear on the screen while the person speaks.
+Decoding is a beam search at temperature 0 only, so the same audio gives the same text.  It
+is not adapted to a person's voice.
 
 Nothing is downloaded: ``stt.model_dir`` names a CTranslate2 Whisper model folder
 (``model.bin``, ``config.json``, ``tokenizer.json``, ``vocabulary.txt``), and a missing
