@@ -1,4 +1,5 @@
-"""Speech-to-text with pocketsphinx (its en-us model ships inside the wheel).
+"""Speech-to-text with pocketsphinx (its en-us model ships inside the wheel), and the
+:class:`Recognizer` interface it shares with the optional Whisper recogniser (:mod:`.whisper`).
 
 Three language models, chosen in the config (``stt.model``):
 
