@@ -43,6 +43,7 @@ class CameraSettings:
     forget_after: float = 1.0          # seconds a person may go unseen and keep their id
     min_iou: float = 0.3               # boxes overlapping this much are one person ...
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
+    pose_mode: str = "image"           # Pose per frame ("image") or per tracked person ("video")
     finder: FinderSettings = field(default_factory=FinderSettings)
 
 
@@ -67,12 +68,14 @@ class PoseBodies:
         if frame is None:
             self.tracker.update([], t)
             return []
-        known: list[Person] = [track.reading for track in self.tracker.tracks.values()]
+        tracks = list(self.tracker.tracks.values())
+        known: list[Person] = [track.reading for track in tracks]
         search = not known or t - self.last_search >= self.s.finder.discover - 1e-9
         if search:
             self.last_search = t
-        people = self.finder.find(frame, known, search)
+        people = self.finder.find(frame, known, search, [track.id for track in tracks])
         seen, _ = self.tracker.update(people, t)
+        self.finder.forget(set(self.tracker.tracks))
         camera = self.camera(frame)
         bodies = []
         for track, person in zip(seen, people):
@@ -87,8 +90,9 @@ def load_finder(settings: CameraSettings) -> Finder:
     from .models import MediaPipeHands, MediaPipeHeads, MediaPipePose
 
     hands = MediaPipeHands(settings.hand_complexity) if settings.hands else None
+    tracked = (lambda: MediaPipePose(video=True)) if settings.pose_mode == "video" else None
     return Finder(MediaPipeHeads(max_people=settings.finder.max_people), MediaPipePose(), hands,
-                  settings.finder)
+                  settings.finder, tracked)
 
 
 class CameraSource:
@@ -152,7 +156,5 @@ class CameraSource:
         if self.worker is not None:
             self.worker.stop()
             self.worker = None
-        for model in (self.finder.heads, self.finder.pose, self.finder.hands):
-            if model is not None:
-                model.close()
+        self.finder.close()
         self.source.close()

@@ -75,6 +75,9 @@ SCHEMA: dict[str, Any] = {
         "fps": {**POSITIVE, "description": "images a second from a folder"},
         "loop": {"type": "boolean", "description": "start a video or folder again at its end"},
         "rate": {**POSITIVE, "description": "frames analysed a second, at most"},
+        "pose_mode": {"enum": ["image", "video"],
+                      "description": "MediaPipe Pose on each frame afresh (image) or, per tracked "
+                                     "person, following them across frames and smoothed (video)"},
         "camera": {"type": "object", "additionalProperties": False,
                    "description": "the camera's intrinsics (the principal point is the image centre)",
                    "properties": {"focal_px": POSITIVE,
@@ -182,4 +185,5 @@ def camera_settings(config: dict[str, Any]) -> CameraSettings:
         hand_complexity=int(hands.get("complexity", d.hand_complexity)) if hands else d.hand_complexity,
         forget_after=float(people.get("forget_after", d.forget_after)),
         min_iou=float(people.get("min_iou", d.min_iou)),
-        max_shift=float(people.get("max_shift", d.max_shift)), finder=finder)
+        max_shift=float(people.get("max_shift", d.max_shift)),
+        pose_mode=str(config.get("pose_mode", d.pose_mode)), finder=finder)

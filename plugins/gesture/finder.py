@@ -26,6 +26,11 @@ is looked for on a crop of their own:
    this wrist on someone else's hand: the arm's wrist and hand are left out.  An arm hanging
    by the body points at nothing, and its hand is not looked at.
 
+With a ``tracked`` model maker (Pose's video mode) each person known by a key (their track
+id) is looked for with a Pose instance of their own, on a crop kept where it was while their
+head stays near the head it was made for, so that the model follows them from frame to frame;
+searches for someone new use the one static-image model.
+
 Each person comes out with Pose's landmarks in frame pixels and metres, their head box, a
 box of the head and trunk (what faces are bound to bodies by, paper 5.8: an outstretched
 arm over someone else's face does not claim it) and their hands.  The settings are set by
@@ -35,6 +40,7 @@ split.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -62,6 +68,8 @@ class FinderSettings:
     hand_knuckle: float = 5.0        # ... or wrist-to-knuckle lengths, whichever is larger
     hand_ahead: float = 1.5          # its centre: wrist-to-knuckle lengths from the wrist
     handedness: float = 0.8          # a hand model this sure the hand is the other side's
+    steady: float = 0.25             # a tracked crop stays while the head moves under this many
+                                     # head sizes (and its size under this share) from its own
 
 
 @dataclass(frozen=True)
@@ -119,8 +127,41 @@ class Finder:
     """Each person in a frame, through ``heads``, ``pose`` and (optional) ``hands``."""
 
     def __init__(self, heads: HeadFinder, pose: PoseModel, hands: HandModel | None,
-                 settings: FinderSettings = FinderSettings()) -> None:
+                 settings: FinderSettings = FinderSettings(),
+                 tracked: Callable[[], PoseModel] | None = None) -> None:
         self.heads, self.pose, self.hands, self.s = heads, pose, hands, settings
+        self.tracked = tracked
+        self.own: dict[int, tuple[PoseModel, Box, Box]] = {}    # key: model, head, crop
+
+    def _crop(self, key: int | None, head: Box) -> tuple[Box, PoseModel | None]:
+        """Where to look for the person known by ``key`` under ``head``, and with which model:
+        with ``tracked``, their own, on the crop of the frame before while the head is near
+        the head that crop was made for."""
+        if self.tracked is None or key is None:
+            return self.region(head), None
+        if key in self.own:
+            model, was, crop = self.own[key]
+            move = np.hypot((head[0] + head[2] - was[0] - was[2]) / 2,
+                            (head[1] + head[3] - was[1] - was[3]) / 2)
+            if move <= self.s.steady * _size(was) and abs(_size(head) / _size(was) - 1) <= self.s.steady:
+                return crop, model
+        else:
+            model = self.tracked()
+        crop = self.region(head)
+        self.own[key] = (model, head, crop)
+        return crop, model
+
+    def forget(self, keep: set[int]) -> None:
+        """Close the tracked models of every key not in ``keep`` (those people are gone)."""
+        for key in [k for k in self.own if k not in keep]:
+            self.own.pop(key)[0].close()
+
+    def close(self) -> None:
+        """Close every model."""
+        self.forget(set())
+        for model in (self.heads, self.pose, self.hands):
+            if model is not None:
+                model.close()
 
     def region(self, head: Box) -> Box:
         """The crop in which to look for the body under ``head``."""
@@ -140,21 +181,27 @@ class Finder:
             out += [(0.0, 0.0, float(w), h * t), (0.0, h * (1 - t), float(w), float(h))]
         return out
 
-    def find(self, rgb: np.ndarray, known: list[Person], search: bool) -> list[Person]:
-        """The people in ``rgb``: those ``known`` from the frame before and, with ``search``,
-        new faces and a search of the whole frame."""
+    def find(self, rgb: np.ndarray, known: list[Person], search: bool,
+             keys: list[int] | None = None) -> list[Person]:
+        """The people in ``rgb``: those ``known`` from the frame before (by ``keys``, their
+        track ids, for the tracked models) and, with ``search``, new faces and a search of the
+        whole frame."""
         looks: list[tuple[Box, Box]] = []                       # (head, crop)
-        for k in known[:self.s.max_people]:
-            looks.append((k.head, self.region(k.head)))
+        models: list[PoseModel | None] = []
+        for i, k in enumerate(known[:self.s.max_people]):
+            crop, model = self._crop(keys[i] if keys is not None else None, k.head)
+            looks.append((k.head, crop))
+            models.append(model)
         for face in self.heads.heads(rgb) if search else []:
             centre = np.array([(face[0] + face[2]) / 2, (face[1] + face[3]) / 2])
             if any(_inside(centre, _scaled(h, 1.5)) or iou(face, h) > 0.2 for h, _ in looks):
                 continue
             if len(looks) < self.s.max_people:
                 looks.append((face, self.region(face)))
+                models.append(None)
         found: list[Person] = []
         heads = [h for h, _ in looks]
-        missed = [i for i in range(len(looks)) if not self._look_for(rgb, i, looks, found)]
+        missed = [i for i in range(len(looks)) if not self._look_for(rgb, i, looks, found, models[i])]
         if search:
             before = len(found)
             for tile in self.tiles(rgb.shape[1], rgb.shape[0]):
@@ -166,23 +213,24 @@ class Finder:
                     found.append(self._refined(rgb, person, hide))
             if len(found) > before:          # with them hidden, those missed may show
                 for i in missed:
-                    self._look_for(rgb, i, looks, found)
+                    self._look_for(rgb, i, looks, found, models[i])
         if self.hands is not None:
             found = [self._with_hands(rgb, p) for p in found]
         return found
 
     def _look_for(self, rgb: np.ndarray, i: int, looks: list[tuple[Box, Box]],
-                  found: list[Person]) -> bool:
-        """Look for the person of ``looks[i]`` (head, crop), the other heads hidden; add them
-        to ``found`` and say whether they were there.  Someone else found there is added
-        too, and the crop looked at again with them hidden."""
+                  found: list[Person], model: PoseModel | None = None) -> bool:
+        """Look for the person of ``looks[i]`` (head, crop), the other heads hidden, with
+        ``model`` (their own) or the static one; add them to ``found`` and say whether they
+        were there.  Someone else found there is added too, and the crop looked at again with
+        them hidden."""
         head, crop = looks[i]
         heads = [h for h, _ in looks]
         hide = [h for j, h in enumerate(heads) if j != i] + [p.head for p in found]
-        person = self._look(rgb, crop, hide)
+        person = self._look(rgb, crop, hide, model)
         if person is not None and not _near(person, head) and self._new(person, heads, found):
             found.append(self._refined(rgb, person, hide))
-            person = self._look(rgb, crop, [*hide, found[-1].head])
+            person = self._look(rgb, crop, [*hide, found[-1].head], model)
         if person is not None and _near(person, head) and self._new(person, [], found):
             found.append(person)
             return True
@@ -202,7 +250,8 @@ class Finder:
         again = self._look(rgb, self.region(person.head), hide)
         return again if again is not None and _near(again, person.head) else person
 
-    def _look(self, rgb: np.ndarray, crop: Box, hide: list[Box]) -> Person | None:
+    def _look(self, rgb: np.ndarray, crop: Box, hide: list[Box],
+              model: PoseModel | None = None) -> Person | None:
         h, w = rgb.shape[:2]
         x0, y0 = max(int(crop[0]), 0), max(int(crop[1]), 0)
         x1, y1 = min(int(np.ceil(crop[2])), w), min(int(np.ceil(crop[3])), h)
@@ -212,7 +261,7 @@ class Finder:
         for other in hide:
             mx0, my0, mx1, my1 = (int(round(v)) for v in _scaled(other, self.s.mask))
             image[max(my0 - y0, 0):max(my1 - y0, 0), max(mx0 - x0, 0):max(mx1 - x0, 0)] = 0
-        lm = self.pose.pose(image)
+        lm = (model or self.pose).pose(image)
         if lm is None:
             return None
         pixels = lm.pixels + (x0, y0)

@@ -5,9 +5,11 @@ model files (nothing is downloaded).
 
 Pose runs with ``model_complexity=1``, the only one of the three whose file that wheel holds
 (0 and 2 would try to download theirs).  It finds one person per image, so the finder
-(:mod:`.finder`) runs it once per person, on a crop.  Every model runs in static-image
-mode: each crop is a fresh image, so the result of a frame depends on that frame alone
-(a run on a simulated clock is the same every time).
+(:mod:`.finder`) runs it once per person, on a crop.  The face and hand models run in
+static-image mode: each crop is a fresh image.  Pose runs in that mode too, or in video mode
+(``video``): one instance per tracked person, fed that person's crop frame after frame, which
+follows the landmarks from the frame before and smooths them across frames.  Either way a run
+on a simulated clock is the same every time (the frames come in the same order).
 """
 
 from __future__ import annotations
@@ -105,10 +107,12 @@ class MediaPipeHeads:
 
 
 class MediaPipePose:
-    """MediaPipe Pose, ``model_complexity=1``, one person per image."""
+    """MediaPipe Pose, ``model_complexity=1``, one person per image; with ``video`` its video
+    mode (the images are one person's consecutive frames: tracked and smoothed)."""
 
-    def __init__(self, min_score: float = 0.3) -> None:
-        self._model = solutions().pose.Pose(static_image_mode=True, model_complexity=1,
+    def __init__(self, min_score: float = 0.3, video: bool = False) -> None:
+        self._model = solutions().pose.Pose(static_image_mode=not video, model_complexity=1,
+                                            smooth_landmarks=video,
                                             min_detection_confidence=min_score)
 
     def pose(self, rgb: np.ndarray) -> Landmarks | None:
