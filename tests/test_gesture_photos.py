@@ -104,14 +104,14 @@ def video(path: Path, frames: list[np.ndarray], fps: float) -> Path:
     return path
 
 
-def bodies_of(tmp_path: Path, walk: Path) -> list:
+def bodies_of(tmp_path: Path, walk: Path, pose_mode: str = "image") -> list:
     """The Body messages a workstation with the gesture plugin reading ``walk`` publishes
     over the video's 2 s, on a simulated clock."""
     ws = write(tmp_path, "ws.yaml", f"""
         workstation: ws
         plugins:
           - use: gesture
-            config: {{source: {walk}, rate: 10}}
+            config: {{source: {walk}, rate: 10, pose_mode: {pose_mode}}}
         """)
     engine, rec, clock = engine_for(ws)
     engine.start()
@@ -124,9 +124,11 @@ def bodies_of(tmp_path: Path, walk: Path) -> list:
     return [e.data["message"] for e in rec.of("message", "body")]
 
 
-def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_every_run(tmp_path):
+@pytest.mark.parametrize("pose_mode", ["image", "video"])
+def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_every_run(
+        tmp_path, pose_mode):
     walk = video(tmp_path / "walk.avi", bus_frames(), fps=10)
-    bodies = bodies_of(tmp_path, walk)
+    bodies = bodies_of(tmp_path, walk, pose_mode)
     frames = sorted({round(b.timestamp, 3) for b in bodies})
     assert len(frames) >= 18                                   # 20 frames at 10 a second
     ids = sorted({b.body_id for b in bodies})
@@ -135,8 +137,41 @@ def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_
     assert centre(bodies, left) < 250 < centre(bodies, right)  # one each side of x = 250
     for body_id in ids:                                         # seen on (nearly) every frame
         assert sum(1 for b in bodies if b.body_id == body_id) >= 0.9 * len(frames)
-    again = bodies_of(tmp_path, walk)
+    again = bodies_of(tmp_path, walk, pose_mode)
     assert [b.to_dict() for b in again] == [b.to_dict() for b in bodies]
+
+
+def noisy(rgb: np.ndarray, k: int) -> np.ndarray:
+    """Frame ``k`` of a still camera looking at ``rgb``: sensor noise, a new draw each frame."""
+    rng = np.random.default_rng(k)
+    return np.clip(rgb.astype(np.float32) + rng.normal(0, 2.0, rgb.shape), 0, 255).astype(np.uint8)
+
+
+def wander(pose_mode: str) -> tuple[set[int], float]:
+    """The body ids over 15 frames of ``zidane.jpg`` under sensor noise, and how far the two
+    men's hand tips wander over them (metres, the median over the hands seen every frame)."""
+    frame = photo("zidane")
+    settings = CameraSettings(hands=False, pose_mode=pose_mode)
+    bodies = PoseBodies(load_finder(settings), settings)
+    tips: dict[tuple[int, str], list] = {}
+    for k in range(15):
+        for b in bodies.frame(noisy(frame, k), k / 15):
+            for j in b.joints:
+                if j.name in ("HandTipLeft", "HandTipRight"):
+                    tips.setdefault((b.body_id, j.name), []).append(j.position)
+    bodies.finder.close()
+    spreads = [float(np.linalg.norm(np.std(v, axis=0))) for v in tips.values() if len(v) == 15]
+    return {i for i, _ in tips}, float(np.median(spreads))
+
+
+@pytest.mark.xfail(strict=True, reason="video mode gives one of the two men a second id on this "
+                   "sequence (i21-video, not yet understood)")
+def test_video_mode_keeps_the_ids_and_holds_still_hands_steadier_than_image_mode():
+    ids, video = wander("video")
+    assert len(ids) == 2, f"ids {ids}: the two men should keep one each"
+    _, image = wander("image")
+    assert video < image, (f"hand tips wander {video * 1000:.0f} mm in video mode, "
+                           f"{image * 1000:.0f} mm in image mode")
 
 
 def centre(bodies: list, body_id: int) -> float:
