@@ -164,12 +164,13 @@ def wander(pose_mode: str) -> tuple[set[int], float]:
     return {i for i, _ in tips}, float(np.median(spreads))
 
 
-@pytest.mark.xfail(strict=True, reason="video mode gives one of the two men a second id on this "
-                   "sequence (i21-video, not yet understood)")
-def test_video_mode_keeps_the_ids_and_holds_still_hands_steadier_than_image_mode():
+def test_each_man_keeps_one_id_in_both_modes_and_video_mode_holds_still_hands_steadier():
+    # a man missed on his own crop once was taken for two (his trunk, with his head hidden,
+    # as a small person of its own): one id each, in either mode
     ids, video = wander("video")
-    assert len(ids) == 2, f"ids {ids}: the two men should keep one each"
-    _, image = wander("image")
+    assert len(ids) == 2, f"ids {ids}: the two men should keep one each in video mode"
+    ids, image = wander("image")
+    assert len(ids) == 2, f"ids {ids}: the two men should keep one each in image mode"
     assert video < image, (f"hand tips wander {video * 1000:.0f} mm in video mode, "
                            f"{image * 1000:.0f} mm in image mode")
 

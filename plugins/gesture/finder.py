@@ -19,7 +19,9 @@ is looked for on a crop of their own:
    head it was looked for at.  One found elsewhere is someone new (their face was not
    detected): they are looked at again on a crop of their own and kept, their head is
    hidden too, and the first crop is looked at again.  In a whole-frame search only someone
-   new counts.
+   new counts.  A body whose nose lies in the box of someone with a larger head is part of
+   theirs (with a missed person's head hidden, Pose can take their trunk for a small person)
+   and is dropped.
 5. **Hands**: for each wrist seen, MediaPipe Hands runs on a square around the hand (sized
    from the forearm and the knuckles Pose gives), and a hand whose wrist is not at Pose's
    wrist is someone else's.  A hand the model is sure is of the other side means Pose put
@@ -214,6 +216,7 @@ class Finder:
             if len(found) > before:          # with them hidden, those missed may show
                 for i in missed:
                     self._look_for(rgb, i, looks, found, models[i])
+                found = _distinct(found)
         if self.hands is not None:
             found = [self._with_hands(rgb, p) for p in found]
         return found
@@ -309,6 +312,17 @@ class Finder:
         if vis is not lm.visibility:
             lm = Landmarks(lm.pixels, lm.world, vis)
         return Person(lm, person.head, person.box, hands)
+
+
+def _distinct(found: list[Person]) -> list[Person]:
+    """``found`` without the bodies that are part of another: a person whose nose is in the
+    box of someone with a larger head.  When someone is missed on their own crop, the search
+    hides their head and Pose may take their trunk for a small person of its own; once the
+    missed one is found again, that one is dropped (``zidane.jpg`` under sensor noise gave the
+    man on the right a second, small body on his chest)."""
+    return [p for p in found if not any(
+        q is not p and _size(q.head) > _size(p.head) and _inside(p.landmarks.pixels[0], q.box)
+        for q in found)]
 
 
 def hanging(pixels: np.ndarray, visibility: np.ndarray, side: str, seen: float) -> bool:
