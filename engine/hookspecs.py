@@ -74,6 +74,14 @@ class PluginContext(Protocol):
         """A path from the plugin's config, relative to the workstation file."""
         ...
 
+    def shared(self, key: str, make: Callable[[], Any]) -> Any:
+        """What this workstation's plugins share under ``key``: made by ``make()`` for the
+        first plugin to ask, the same object for every later ask, within this workstation
+        only.  So two plugins can read one camera (``rosa.plugins.vision.shared``) without
+        importing each other; the engine neither opens nor closes what it holds, the
+        plugins sharing it do."""
+        ...
+
     def publish(self, topic: str, message: Any) -> bool:
         """Publish as this plugin; on an actuator topic only if the workstation grants it."""
         ...

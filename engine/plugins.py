@@ -81,6 +81,13 @@ class PluginContext:
         p = Path(value).expanduser()
         return p if p.is_absolute() else (self.base / p).resolve()
 
+    def shared(self, key: str, make: Callable[[], Any]) -> Any:
+        """What this workstation's plugins share under ``key`` (made by the first to ask)."""
+        held = self.runtime.shared
+        if key not in held:
+            held[key] = make()
+        return held[key]
+
     @property
     def bus(self):
         return self.runtime.bus

@@ -60,6 +60,8 @@ class Runtime:
         # (name, data, origin): origin, the chart that raised it, has handled it already
         self.events: deque[tuple[str, Any, object]] = deque()
         self.failed_plugins: set[str] = set()
+        # what the plugins share, by key (PluginContext.shared): one camera read by two
+        self.shared: dict[str, Any] = {}
         # Set by the host: called with (plugin name, hook, exception) when a plugin's code
         # raises inside an action or node.
         self.on_plugin_error: Callable[[str, str, BaseException], None] | None = None

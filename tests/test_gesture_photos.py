@@ -199,3 +199,29 @@ def test_the_face_plugins_faces_bind_to_the_bodies_of_the_same_people():
         body = next(b for b in seen if b.body_id == bound)
         fx = (face.box[0] + face.box[2]) / 2
         assert body.box[0] <= fx <= body.box[2]                 # the body under that face
+
+
+def test_the_face_and_gesture_plugins_on_one_video_open_it_once_and_both_see_the_people(
+        tmp_path, monkeypatch):
+    pytest.importorskip("dlib", reason="the face models are not installed (./setup.sh)")
+    walk = video(tmp_path / "walk.avi", bus_frames(), fps=10)
+    opened: list = []
+    real = cv2.VideoCapture
+    monkeypatch.setattr(cv2, "VideoCapture", lambda target, *a: opened.append(target) or real(target, *a))
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: ws
+        plugins:
+          - use: face
+            config: {{source: {walk}, rate: 10}}
+          - use: gesture
+            config: {{source: {walk}, rate: 10}}
+        """)
+    engine, rec, clock = engine_for(ws)
+    engine.start()
+    for _ in range(10):
+        clock.advance(0.1)
+        engine.tick()
+    engine.stop()
+    assert opened == [str(walk)]                                # one reader of the file
+    assert {b.body_id for b in (e.data["message"] for e in rec.of("message", "body"))}
+    assert {a.person_id for a in (e.data["message"] for e in rec.of("message", "attention"))}

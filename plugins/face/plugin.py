@@ -35,7 +35,8 @@ that every run is the same; on the wall clock a worker thread reads and analyses
 and another has the embeddings computed in a child process (dlib's holds the interpreter
 lock while it computes), and the loop never waits for either.  A source that
 cannot be opened, or stops giving frames, fails the plugin with one sentence; the
-workstation goes on without it.
+workstation goes on without it.  The source is opened once per workstation: the gesture
+plugin naming the same camera or file reads the same opened one (:mod:`rosa.plugins.vision.shared`).
 """
 
 from __future__ import annotations
@@ -47,7 +48,8 @@ from typing import Any
 
 from rosa.engine import PluginContext, hookimpl
 from rosa.engine.errors import PluginError
-from rosa.plugins.vision.sources import SourceError, SourceSpec, open_source, parse_source
+from rosa.plugins.vision.shared import open_shared
+from rosa.plugins.vision.sources import SourceError, SourceSpec, parse_source
 from rosa.plugins.vision.worker import FrameWorker
 
 from .config import SCHEMA, analyser_mapping, merged, settings
@@ -147,7 +149,7 @@ class FacePlugin:
                         "give a video file or an image folder as source to analyse one")
             return
         try:
-            self.source = open_source(self.spec, self.c["fps"], bool(self.c["loop"]))
+            self.source = open_shared(context.shared, self.spec, self.c["fps"], bool(self.c["loop"]))
             self.models = self.models or analyser_config(self.c)
             self.analyser = load_analyser(self.models)
         except Exception:
@@ -165,7 +167,7 @@ class FacePlugin:
                 raise
         self.pipeline = FacePipeline(self.analyser, camera_settings(self.settings, self.models),
                                      context.publish, self.embedder.embed if self.embedder else None)
-        self.start = context.clock.now()
+        self.start = self.source.origin(context.clock.now())   # as other readers of it
         self.status = ""
         self._follow_gallery()
         if not context.simulated:

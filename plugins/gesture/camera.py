@@ -122,7 +122,8 @@ class CameraSource:
                 self.frame_times.append(t)
 
     def start(self, now: float) -> None:
-        self.t0, self.next = now, 0
+        origin = getattr(self.source, "origin", None)     # a shared source: its frame 0's time
+        self.t0, self.next = (origin(now) if origin is not None else now), 0
         if self.threaded:
             self.worker = FrameWorker(self.source, self._analyse, self.clock, self.settings.rate,
                                       now, "rosa-gesture-camera")

@@ -21,7 +21,8 @@ A camera source is opened when the workstation starts; one that cannot be opened
 giving frames, fails the plugin with one sentence and the workstation goes on without it.
 A camera is not read in a scenario (it scripts the bodies; ``context.scripted``, also on the
 wall clock); a video or an image folder is, and on a simulated clock frame by frame, the
-same every run.
+same every run.  The source is opened once per workstation: the face plugin naming the same
+camera or file reads the same opened one (:mod:`rosa.plugins.vision.shared`).
 """
 
 from __future__ import annotations
@@ -131,7 +132,7 @@ class GesturePlugin:
             self.source.start(context.clock.now())
 
     def _open_camera(self, context: PluginContext) -> BodySource | None:
-        from rosa.plugins.vision.sources import open_source
+        from rosa.plugins.vision.shared import open_shared
 
         from .camera import CameraSource, load_finder
 
@@ -146,7 +147,7 @@ class GesturePlugin:
 
             frames: Any = RealSense()
         else:
-            frames = open_source(self.frames, self.settings.fps, self.settings.loop)
+            frames = open_shared(context.shared, self.frames, self.settings.fps, self.settings.loop)
         try:
             finder = load_finder(self.settings.camera)
         except Exception:

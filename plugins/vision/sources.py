@@ -13,6 +13,7 @@ stops giving frames, is one :class:`SourceError` sentence.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +24,8 @@ from rosa.engine.errors import RosaError
 
 IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".bmp", ".webp", ".tif", ".tiff", ".ppm", ".pgm"})
 FAILED_READS = 30      # a camera that fails this many reads in a row is gone (about a second)
+RECENT = 16            # a file's frames kept decoded: two plugins reading it at their own rates
+                       # (:mod:`.shared`) ask for frames a little apart, never decoded twice
 
 
 class SourceError(RosaError):
@@ -93,6 +96,15 @@ def parse_source(value: int | str, path: Callable[[str], Path]) -> SourceSpec:
     return SourceSpec("video", resolved)
 
 
+class Recent(OrderedDict[int, np.ndarray]):
+    """A file's last :data:`RECENT` frames by index."""
+
+    def keep(self, k: int, frame: np.ndarray) -> None:
+        self[k] = frame
+        while len(self) > RECENT:
+            self.popitem(last=False)
+
+
 class Source(Protocol):
     live: bool
     name: str
@@ -157,7 +169,7 @@ class VideoSource:
         count = int(self.cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
         self.count = count if count > 0 else None
         self.pos = 0                        # index of the next frame grab() gives
-        self.last: tuple[int, np.ndarray] | None = None
+        self.recent: Recent = Recent()
 
     def _open(self) -> Any:
         cap = self.cv2.VideoCapture(str(self.path))
@@ -171,8 +183,8 @@ class VideoSource:
         k = math.floor(max(t, 0.0) * self.fps + 1e-6)
         if self.loop and self.count:
             k %= self.count
-        if self.last is not None and self.last[0] == k:
-            return self.last[1]
+        if k in self.recent:
+            return self.recent[k]
         if k < self.pos:                    # looped round: read from the start again
             self.cap.release()
             self.cap, self.pos = self._open(), 0
@@ -187,7 +199,7 @@ class VideoSource:
         if not ok:
             return None
         frame = self.cv2.cvtColor(bgr, self.cv2.COLOR_BGR2RGB)
-        self.last = (k, frame)
+        self.recent.keep(k, frame)
         return frame
 
     def close(self) -> None:
@@ -214,7 +226,7 @@ class ImageSource:
         else:
             raise SourceError(f"{path}: no such image or folder")
         self.fps, self.loop = fps, loop or len(self.files) == 1 and not path.is_dir()
-        self.last: tuple[int, np.ndarray] | None = None
+        self.recent: Recent = Recent()
 
     def frame_at(self, t: float) -> np.ndarray | None:
         k = math.floor(max(t, 0.0) * self.fps + 1e-6)
@@ -222,17 +234,17 @@ class ImageSource:
             k %= len(self.files)
         elif k >= len(self.files):
             return None
-        if self.last is not None and self.last[0] == k:
-            return self.last[1]
+        if k in self.recent:
+            return self.recent[k]
         bgr = self.cv2.imread(str(self.files[k]), self.cv2.IMREAD_COLOR)
         if bgr is None:
             raise SourceError(f"{self.files[k]}: cannot read this image")
         frame = self.cv2.cvtColor(bgr, self.cv2.COLOR_BGR2RGB)
-        self.last = (k, frame)
+        self.recent.keep(k, frame)
         return frame
 
     def close(self) -> None:
-        self.last = None
+        self.recent.clear()
 
 
 def open_source(spec: SourceSpec, fps: float | None = None, loop: bool = False) -> Source | None:
