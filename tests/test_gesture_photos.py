@@ -225,3 +225,19 @@ def test_the_face_and_gesture_plugins_on_one_video_open_it_once_and_both_see_the
     assert opened == [str(walk)]                                # one reader of the file
     assert {b.body_id for b in (e.data["message"] for e in rec.of("message", "body"))}
     assert {a.person_id for a in (e.data["message"] for e in rec.of("message", "attention"))}
+
+
+def test_with_the_face_plugins_boxes_the_camera_source_finds_both_men_without_its_own_face_detector():
+    frame = photo("zidane")
+    settings = CameraSettings(hands=False)
+    bodies = PoseBodies(load_finder(settings), settings)
+    own = bodies.finder.heads.heads
+    box = own(frame)[0]     # the man on the right's face (frontal), as the face plugin finds it
+    asked = []
+    bodies.finder.heads.heads = lambda rgb: asked.append(1) or own(rgb)  # type: ignore[method-assign]
+    for k in range(8):
+        bodies.faces.see(1, box, k / 15)
+        seen = bodies.frame(frame, k / 15)
+    bodies.finder.close()
+    assert not asked
+    assert len(seen) == 2 and len({b.body_id for b in seen}) == 2

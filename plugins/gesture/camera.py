@@ -11,6 +11,11 @@ taking the newest frame when the one before is done (frames are dropped, never q
 :meth:`CameraSource.poll` hands the loop the bodies made since it last asked, never waiting.
 On a simulated clock a video or image folder is analysed inline, frame ``k`` at ``k / rate``
 seconds after the start, so every run gives the same bodies; a camera is not read there.
+
+Where the face plugin reads the same source (one shared reader,
+:mod:`rosa.plugins.vision.shared`), the faces it publishes are who a search looks for
+(:class:`FaceBoxes`), in place of the finder's own face detection; without them (no face
+plugin, or no face it could identify lately) the finder detects faces itself.
 """
 
 from __future__ import annotations
@@ -21,13 +26,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from rosa.engine.messages import Body
+from rosa.engine.messages import Body, Face
 from rosa.plugins.vision.sources import Source
 from rosa.plugins.vision.tracker import Tracker
 from rosa.plugins.vision.worker import FrameWorker
 
 from .bodies import to_body
 from .finder import Finder, FinderSettings, Person
+from .models import Box
 from .placement import Intrinsics
 
 KEEP = 64                  # bodies waiting for the loop, at most (the oldest go first)
@@ -44,7 +50,30 @@ class CameraSettings:
     min_iou: float = 0.3               # boxes overlapping this much are one person ...
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
     pose_mode: str = "image"           # Pose per frame ("image") or per tracked person ("video")
+    faces: bool = True                 # search by the face plugin's boxes when it reads this source
     finder: FinderSettings = field(default_factory=FinderSettings)
+
+
+class FaceBoxes:
+    """The face plugin's latest face box of each person (its ``Face`` messages), on the same
+    source's frames: handed in on the loop, read on the camera thread."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.latest: dict[int, tuple[float, Box]] = {}          # person id: (time, box)
+
+    def see(self, person_id: int, box: Box, t: float) -> None:
+        with self.lock:
+            self.latest[person_id] = (t, box)
+
+    def near(self, t: float, within: float) -> list[Box] | None:
+        """The boxes seen within ``within`` seconds before ``t`` (None: none lately, so
+        the finder runs its own face detection)."""
+        with self.lock:
+            for pid in [p for p, (seen, _) in self.latest.items() if seen < t - within]:
+                del self.latest[pid]
+            boxes = [box for seen, box in self.latest.values() if seen <= t + 1e-9]
+        return boxes or None
 
 
 class PoseBodies:
@@ -56,6 +85,7 @@ class PoseBodies:
         self.intrinsics = intrinsics           # a depth camera's own; else from the frame size
         self.tracker = Tracker(settings.forget_after, settings.min_iou, settings.max_shift)
         self.last_search = -float("inf")
+        self.faces = FaceBoxes()
 
     def camera(self, frame: np.ndarray) -> Intrinsics:
         if self.intrinsics is not None:
@@ -73,7 +103,8 @@ class PoseBodies:
         search = not known or t - self.last_search >= self.s.finder.discover - 1e-9
         if search:
             self.last_search = t
-        people = self.finder.find(frame, known, search, [track.id for track in tracks])
+        faces = self.faces.near(t, self.s.finder.discover) if search and self.s.faces else None
+        people = self.finder.find(frame, known, search, [track.id for track in tracks], faces)
         seen, _ = self.tracker.update(people, t)
         self.finder.forget(set(self.tracker.tracks))
         camera = self.camera(frame)
@@ -144,6 +175,13 @@ class CameraSource:
             out = list(self.ready)
             self.ready.clear()
         return out
+
+    def see_face(self, face: Face) -> None:
+        """A face the face plugin found: kept to search by when it reads this very source
+        (its boxes are in these frames' pixels), else let go."""
+        frames = getattr(self.source, "frames", None)          # a shared source's readers
+        if frames is not None and frames.readers > 1:
+            self.pipeline.faces.see(face.person_id, tuple(face.box), face.timestamp)
 
     def fps(self) -> float:
         """Frames analysed a second, lately."""

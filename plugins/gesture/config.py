@@ -89,7 +89,12 @@ SCHEMA: dict[str, Any] = {
                                   "min_visibility": {"type": "number", "minimum": 0, "maximum": 1},
                                   "forget_after": POSITIVE,
                                   "min_iou": {"type": "number", "minimum": 0, "maximum": 1},
-                                  "max_shift": {"type": "number", "minimum": 0}}},
+                                  "max_shift": {"type": "number", "minimum": 0},
+                                  "faces": {"type": "boolean",
+                                            "description": "find people by the face plugin's "
+                                                           "face boxes when it reads the same "
+                                                           "source (else by the plugin's own "
+                                                           "face detection)"}}},
         "hands": {"oneOf": [
             {"const": False},
             {"type": "object", "additionalProperties": False,
@@ -186,4 +191,5 @@ def camera_settings(config: dict[str, Any]) -> CameraSettings:
         forget_after=float(people.get("forget_after", d.forget_after)),
         min_iou=float(people.get("min_iou", d.min_iou)),
         max_shift=float(people.get("max_shift", d.max_shift)),
+        faces=bool(people.get("faces", d.faces)),
         pose_mode=str(config.get("pose_mode", d.pose_mode)), finder=finder)

@@ -10,7 +10,8 @@ is looked for on a crop of their own:
    the face detector finds that is none of theirs, and looks over the whole frame for
    someone whose face the detector misses (in profile, turned away): the frame, and each
    end of it.  So someone new is seen within ``discover`` seconds, and a frame between
-   searches costs one pose per person.
+   searches costs one pose per person.  The faces may come from the face plugin instead
+   (``faces``: its boxes on the same frames), which saves running a detector twice.
 2. **The crop**: around the head, three and a half head sizes to either side (an arm
    stretched out) and from one and a half above to six below.
 3. **The others hidden**: every other person's head is blacked out in that crop.  Pose's own
@@ -184,17 +185,18 @@ class Finder:
         return out
 
     def find(self, rgb: np.ndarray, known: list[Person], search: bool,
-             keys: list[int] | None = None) -> list[Person]:
+             keys: list[int] | None = None, faces: list[Box] | None = None) -> list[Person]:
         """The people in ``rgb``: those ``known`` from the frame before (by ``keys``, their
         track ids, for the tracked models) and, with ``search``, new faces and a search of the
-        whole frame."""
+        whole frame.  ``faces``: the face boxes to search by (the face plugin's), instead of
+        running the face detector."""
         looks: list[tuple[Box, Box]] = []                       # (head, crop)
         models: list[PoseModel | None] = []
         for i, k in enumerate(known[:self.s.max_people]):
             crop, model = self._crop(keys[i] if keys is not None else None, k.head)
             looks.append((k.head, crop))
             models.append(model)
-        for face in self.heads.heads(rgb) if search else []:
+        for face in (self.heads.heads(rgb) if faces is None else faces) if search else []:
             centre = np.array([(face[0] + face[2]) / 2, (face[1] + face[3]) / 2])
             if any(_inside(centre, _scaled(h, 1.5)) or iou(face, h) > 0.2 for h, _ in looks):
                 continue

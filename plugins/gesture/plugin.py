@@ -33,7 +33,7 @@ import numpy as np
 from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.contracts import IntentSpec
 from rosa.engine.errors import PluginError, RosaError
-from rosa.engine.messages import Body, Intent, Selection, Spot
+from rosa.engine.messages import Body, Face, Intent, Selection, Spot
 from rosa.plugins.scene.grid import Grid
 
 from .config import SCHEMA, GestureSettings, settings
@@ -161,7 +161,14 @@ class GesturePlugin:
 
     @hookimpl
     def rosa_subscriptions(self) -> dict[str, Subscriber]:
-        return {"body": self.on_body}
+        return {"body": self.on_body, "face": self.on_face}
+
+    def on_face(self, face: Face) -> None:
+        """The face plugin's faces: who the camera source looks for (where it reads the same
+        source), instead of its own face detection."""
+        see = getattr(self.source, "see_face", None)
+        if see is not None:
+            see(face)
 
     @hookimpl
     def rosa_tick(self, now: float) -> None:
