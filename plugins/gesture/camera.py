@@ -49,7 +49,7 @@ class CameraSettings:
     forget_after: float = 1.0          # seconds a person may go unseen and keep their id
     min_iou: float = 0.3               # boxes overlapping this much are one person ...
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
-    pose_mode: str = "image"           # Pose per frame ("image") or per tracked person ("video")
+    pose_mode: str = "video"           # Pose per tracked person ("video", chosen on dev) or per frame
     faces: bool = True                 # search by the face plugin's boxes when it reads this source
     finder: FinderSettings = field(default_factory=FinderSettings)
 
