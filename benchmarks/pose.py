@@ -279,7 +279,8 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
     ids = sorted({b.body_id for b in scored})
     return {"pose_fps": rate([b.timestamp for b in scored]),
             "face_fps": rate([a.timestamp for a in face_scored]),
-            "ids": ids, "tick": (float(np.median(ms)), float(np.percentile(ms, 99)), float(ms.max())),
+            "faces": len(recorder.of("message", "face")), "ids": ids,
+            "tick": (float(np.median(ms)), float(np.percentile(ms, 99)), float(ms.max())),
             "ticks": len(ms), "status": status}
 
 
@@ -316,7 +317,8 @@ def live_rows(runs: dict[tuple[str, bool, str], dict]) -> list[Row]:
         what = (f"live, {scene}, {'with' if hands else 'without'} the hand model, face plugin "
                 f"running, {variant}")
         out.append((f"{what}: pose frames analysed a second",
-                    f"{r['pose_fps']:.1f} (face plugin {r['face_fps']:.1f}; body ids {r['ids']})",
+                    f"{r['pose_fps']:.1f} (face plugin {r['face_fps']:.1f}, {r['faces']} Face "
+                    f"messages; body ids {r['ids']})",
                     f">= {FPS_TARGET:g}", verdict(r["pose_fps"] >= FPS_TARGET)))
         med, p99, mx = r["tick"]
         out.append((f"{what}: engine tick (median, p99, max)",
