@@ -179,3 +179,37 @@ def test_two_readers_of_a_camera_that_opens_once_both_get_new_frames():
     assert gesture.frame_at(0.0) is not None      # the other still reads it
     gesture.close()
     assert OnceCamera.open == 0                   # the last one closed the camera
+
+
+class NoFinder:
+    """A finder that finds nobody (what is tested is which frames are read)."""
+
+    def find(self, *args: Any) -> list:
+        return []
+
+    def forget(self, keep: set[int]) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def test_the_gesture_camera_on_the_wall_clock_reads_a_shared_file_from_its_first_readers_start(tmp_path):
+    from rosa.plugins.gesture.camera import CameraSettings, CameraSource
+
+    video = write_video(tmp_path / "v.avi", 25, fps=5.0)
+    held: dict[str, Any] = {}
+    shared = lambda key, make: held.setdefault(key, make())    # noqa: E731
+    first = open_shared(shared, SourceSpec("video", video))
+    started = time.monotonic() - 2.0            # the face plugin started reading 2 s ago
+    first.origin(started)
+    reader = open_shared(shared, SourceSpec("video", video))
+    asked: list[float] = []
+    frame_at = reader.frame_at
+    reader.frame_at = lambda t: asked.append(t) or frame_at(t)  # type: ignore[method-assign]
+    camera = CameraSource(reader, NoFinder(), CameraSettings(rate=20), time.monotonic, threaded=True)
+    camera.start(time.monotonic())
+    time.sleep(0.3)
+    camera.close()
+    first.close()
+    assert asked and min(asked) >= 1.9          # the frames of now, as the face plugin sees them

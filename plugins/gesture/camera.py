@@ -157,7 +157,7 @@ class CameraSource:
         self.t0, self.next = (origin(now) if origin is not None else now), 0
         if self.threaded:
             self.worker = FrameWorker(self.source, self._analyse, self.clock, self.settings.rate,
-                                      now, "rosa-gesture-camera")
+                                      self.t0, "rosa-gesture-camera")
             self.worker.begin()
 
     def poll(self, now: float) -> list[Body]:
