@@ -104,14 +104,14 @@ def video(path: Path, frames: list[np.ndarray], fps: float) -> Path:
     return path
 
 
-def bodies_of(tmp_path: Path, walk: Path) -> list:
+def bodies_of(tmp_path: Path, walk: Path, pose_mode: str = "image") -> list:
     """The Body messages a workstation with the gesture plugin reading ``walk`` publishes
     over the video's 2 s, on a simulated clock."""
     ws = write(tmp_path, "ws.yaml", f"""
         workstation: ws
         plugins:
           - use: gesture
-            config: {{source: {walk}, rate: 10}}
+            config: {{source: {walk}, rate: 10, pose_mode: {pose_mode}}}
         """)
     engine, rec, clock = engine_for(ws)
     engine.start()
@@ -124,9 +124,11 @@ def bodies_of(tmp_path: Path, walk: Path) -> list:
     return [e.data["message"] for e in rec.of("message", "body")]
 
 
-def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_every_run(tmp_path):
+@pytest.mark.parametrize("pose_mode", ["image", "video"])
+def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_every_run(
+        tmp_path, pose_mode):
     walk = video(tmp_path / "walk.avi", bus_frames(), fps=10)
-    bodies = bodies_of(tmp_path, walk)
+    bodies = bodies_of(tmp_path, walk, pose_mode)
     frames = sorted({round(b.timestamp, 3) for b in bodies})
     assert len(frames) >= 18                                   # 20 frames at 10 a second
     ids = sorted({b.body_id for b in bodies})
@@ -135,8 +137,42 @@ def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_
     assert centre(bodies, left) < 250 < centre(bodies, right)  # one each side of x = 250
     for body_id in ids:                                         # seen on (nearly) every frame
         assert sum(1 for b in bodies if b.body_id == body_id) >= 0.9 * len(frames)
-    again = bodies_of(tmp_path, walk)
+    again = bodies_of(tmp_path, walk, pose_mode)
     assert [b.to_dict() for b in again] == [b.to_dict() for b in bodies]
+
+
+def noisy(rgb: np.ndarray, k: int) -> np.ndarray:
+    """Frame ``k`` of a still camera looking at ``rgb``: sensor noise, a new draw each frame."""
+    rng = np.random.default_rng(k)
+    return np.clip(rgb.astype(np.float32) + rng.normal(0, 2.0, rgb.shape), 0, 255).astype(np.uint8)
+
+
+def wander(pose_mode: str) -> tuple[set[int], float]:
+    """The body ids over 15 frames of ``zidane.jpg`` under sensor noise, and how far the two
+    men's hand tips wander over them (metres, the median over the hands seen every frame)."""
+    frame = photo("zidane")
+    settings = CameraSettings(hands=False, pose_mode=pose_mode)
+    bodies = PoseBodies(load_finder(settings), settings)
+    tips: dict[tuple[int, str], list] = {}
+    for k in range(15):
+        for b in bodies.frame(noisy(frame, k), k / 15):
+            for j in b.joints:
+                if j.name in ("HandTipLeft", "HandTipRight"):
+                    tips.setdefault((b.body_id, j.name), []).append(j.position)
+    bodies.finder.close()
+    spreads = [float(np.linalg.norm(np.std(v, axis=0))) for v in tips.values() if len(v) == 15]
+    return {i for i, _ in tips}, float(np.median(spreads))
+
+
+def test_each_man_keeps_one_id_in_both_modes_and_video_mode_holds_still_hands_steadier():
+    # a man missed on his own crop once was taken for two (his trunk, with his head hidden,
+    # as a small person of its own): one id each, in either mode
+    ids, video = wander("video")
+    assert len(ids) == 2, f"ids {ids}: the two men should keep one each in video mode"
+    ids, image = wander("image")
+    assert len(ids) == 2, f"ids {ids}: the two men should keep one each in image mode"
+    assert video < image, (f"hand tips wander {video * 1000:.0f} mm in video mode, "
+                           f"{image * 1000:.0f} mm in image mode")
 
 
 def centre(bodies: list, body_id: int) -> float:
@@ -163,3 +199,45 @@ def test_the_face_plugins_faces_bind_to_the_bodies_of_the_same_people():
         body = next(b for b in seen if b.body_id == bound)
         fx = (face.box[0] + face.box[2]) / 2
         assert body.box[0] <= fx <= body.box[2]                 # the body under that face
+
+
+def test_the_face_and_gesture_plugins_on_one_video_open_it_once_and_both_see_the_people(
+        tmp_path, monkeypatch):
+    pytest.importorskip("dlib", reason="the face models are not installed (./setup.sh)")
+    walk = video(tmp_path / "walk.avi", bus_frames(), fps=10)
+    opened: list = []
+    real = cv2.VideoCapture
+    monkeypatch.setattr(cv2, "VideoCapture", lambda target, *a: opened.append(target) or real(target, *a))
+    ws = write(tmp_path, "ws.yaml", f"""
+        workstation: ws
+        plugins:
+          - use: face
+            config: {{source: {walk}, rate: 10}}
+          - use: gesture
+            config: {{source: {walk}, rate: 10}}
+        """)
+    engine, rec, clock = engine_for(ws)
+    engine.start()
+    for _ in range(10):
+        clock.advance(0.1)
+        engine.tick()
+    engine.stop()
+    assert opened == [str(walk)]                                # one reader of the file
+    assert {b.body_id for b in (e.data["message"] for e in rec.of("message", "body"))}
+    assert {a.person_id for a in (e.data["message"] for e in rec.of("message", "attention"))}
+
+
+def test_with_the_face_plugins_boxes_the_camera_source_finds_both_men_without_its_own_face_detector():
+    frame = photo("zidane")
+    settings = CameraSettings(hands=False)
+    bodies = PoseBodies(load_finder(settings), settings)
+    own = bodies.finder.heads.heads
+    box = own(frame)[0]     # the man on the right's face (frontal), as the face plugin finds it
+    asked = []
+    bodies.finder.heads.heads = lambda rgb: asked.append(1) or own(rgb)  # type: ignore[method-assign]
+    for k in range(8):
+        bodies.faces.see(1, box, k / 15)
+        seen = bodies.frame(frame, k / 15)
+    bodies.finder.close()
+    assert not asked
+    assert len(seen) == 2 and len({b.body_id for b in seen}) == 2

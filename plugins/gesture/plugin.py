@@ -21,7 +21,8 @@ A camera source is opened when the workstation starts; one that cannot be opened
 giving frames, fails the plugin with one sentence and the workstation goes on without it.
 A camera is not read in a scenario (it scripts the bodies; ``context.scripted``, also on the
 wall clock); a video or an image folder is, and on a simulated clock frame by frame, the
-same every run.
+same every run.  The source is opened once per workstation: the face plugin naming the same
+camera or file reads the same opened one (:mod:`rosa.plugins.vision.shared`).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ import numpy as np
 from rosa.engine import PluginContext, Subscriber, hookimpl
 from rosa.engine.contracts import IntentSpec
 from rosa.engine.errors import PluginError, RosaError
-from rosa.engine.messages import Body, Intent, Selection, Spot
+from rosa.engine.messages import Body, Face, Intent, Selection, Spot
 from rosa.plugins.scene.grid import Grid
 
 from .config import SCHEMA, GestureSettings, settings
@@ -131,7 +132,7 @@ class GesturePlugin:
             self.source.start(context.clock.now())
 
     def _open_camera(self, context: PluginContext) -> BodySource | None:
-        from rosa.plugins.vision.sources import open_source
+        from rosa.plugins.vision.shared import open_shared
 
         from .camera import CameraSource, load_finder
 
@@ -146,7 +147,7 @@ class GesturePlugin:
 
             frames: Any = RealSense()
         else:
-            frames = open_source(self.frames, self.settings.fps, self.settings.loop)
+            frames = open_shared(context.shared, self.frames, self.settings.fps, self.settings.loop)
         try:
             finder = load_finder(self.settings.camera)
         except Exception:
@@ -160,7 +161,14 @@ class GesturePlugin:
 
     @hookimpl
     def rosa_subscriptions(self) -> dict[str, Subscriber]:
-        return {"body": self.on_body}
+        return {"body": self.on_body, "face": self.on_face}
+
+    def on_face(self, face: Face) -> None:
+        """The face plugin's faces: who the camera source looks for (where it reads the same
+        source), instead of its own face detection."""
+        see = getattr(self.source, "see_face", None)
+        if see is not None:
+            see(face)
 
     @hookimpl
     def rosa_tick(self, now: float) -> None:
