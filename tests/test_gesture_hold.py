@@ -1,8 +1,10 @@
 """The steady hold (plugins/gesture/hold.py) on exact synthetic table points: a hold, a step
-and a ramp, with a camera's jitter (1 cm per axis, independent from frame to frame)."""
+and a ramp, with a camera's jitter (1 cm per axis, independent from frame to frame), and a
+still point whose jitter is correlated from frame to frame (a tracker that smooths)."""
 
 import numpy as np
 from rosa.plugins.gesture.hold import HoldParams, SteadyHold
+from rosa.plugins.gesture.kinematic import correlated
 
 SD, RATE = 0.01, 30.0
 
@@ -51,3 +53,21 @@ def test_holds_of_many_points_at_once_are_independent():
     true[30:, 1, 0] = 0.05                                         # only the second moves
     out = run(SteadyHold(HoldParams(settle=4)), true, seed=2)
     assert abs(out[59, 1, 0] - 0.05) < 0.01 and np.abs(out[59, [0, 2, 3]]).max() < 0.005
+
+
+def test_a_still_point_with_noise_correlated_over_frames_is_held_too():
+    # a tracker that smooths across frames (Pose in video mode): the same 1 cm, but each
+    # frame's error 0.6 of the last one's; successive differences alone see a third of it
+    errors, moves = [], []
+    for seed in range(20):
+        true = np.tile([0.5, 0.45], (180, 1))
+        noisy = true + correlated(np.random.default_rng(seed).normal(0.0, SD, true.shape), 0.6)
+        hold = SteadyHold()
+        out = np.array([hold(noisy[k], k / RATE) for k in range(len(true))])
+        errors.append(np.abs(out[179] - [0.5, 0.45]).max())
+        moves.append(np.abs(np.diff(out[90:], axis=0)).max())
+    # after 6 s within 8 mm on every run (taken as independent: up to 2 cm), and from 3 s on
+    # the spot stays put (no move of 5 mm a frame) in most runs (taken as independent: in
+    # none, the hold restarts again and again)
+    assert max(errors) < 0.008
+    assert sum(m < 0.005 for m in moves) >= 15

@@ -14,11 +14,25 @@ While a hold has fewer than ``settle`` samples (during a move, it restarts on ev
 the output is the moving path's (the One Euro filter's) value.
 
 The noise level is estimated online, per axis, from the median of the last ``memory``
-squared differences of successive samples (for independent samples their median is
-``0.910 sd²``): the median ignores the frames of a move, and it follows a person standing
-farther away or a worse camera without a constant fitted to either.  Samples are taken as
-independent from frame to frame, as a pose model run on each frame afresh gives them; a
-noise correlated over frames (a Kinect's) makes the CUSUM see moves that are not there.
+squared differences of successive samples: the median ignores the frames of a move, and it
+follows a person standing farther away or a worse camera without a constant fitted to
+either.  A tracker that smooths across frames (a Kinect, Pose in video mode) gives noise
+correlated from frame to frame, and successive differences then see only part of it: for
+an AR(1) noise of deviation ``sd`` and correlation ``rho`` from one frame to the next, the
+mean squared difference is ``2 sd² (1 - rho)`` one frame apart and ``2 sd² (1 - rho²)`` two
+apart.  So their ratio gives ``rho`` (a ratio of means, each over the differences within
+three of its own deviations, so that a move or a jump weighs little; a ratio of medians is
+some three times noisier), and with it the level follows from the successive differences'
+median (which is ``0.455`` of their mean for Gaussian noise; for independent samples
+``rho`` is 0 and this is the plain estimate).  ``rho`` is the tracker's (its smoothing), not
+the person's, so it comes from a longer memory (``rho_memory`` samples of both axes
+together) that a :meth:`reset` keeps, while the level follows the last ``memory`` samples.
+Correlated samples also carry less news each: the CUSUM adds residuals, and a sum of ``n``
+of them varies as ``n sd² (1 + rho) / (1 - rho)`` (the long-run variance), so the
+residuals are standardised by that, and ``drift`` and ``threshold`` keep the meaning they
+have for independent samples.  ``rho`` is taken as at most ``max_rho``: past it a hold's
+samples are nearly one, and a slow drift of the point reads as correlation.
+
 The hold's mean is robust: a sample counts at most ``clip`` noise deviations from it, so a
 one-frame jump of the tracker moves it little.
 
@@ -39,13 +53,18 @@ MEDIAN_CHI2_1 = 0.4549364      # the median of a chi-squared variable with one d
 @dataclass(frozen=True)
 class HoldParams:
     """``drift`` and ``threshold`` in noise deviations (the CUSUM's allowance per sample and
-    its alarm level), ``settle`` and ``memory`` in samples, ``clip`` in noise deviations."""
+    its alarm level, long-run deviations for correlated noise), ``settle`` and ``memory`` in
+    samples (``rho_memory`` too: that of the correlation's estimate), ``clip`` in noise
+    deviations, ``max_rho`` the largest correlation from one frame to the next taken from the
+    estimate."""
 
     drift: float = 0.5
     threshold: float = 8.0
     settle: int = 20
     memory: int = 60
     clip: float = 3.0
+    rho_memory: int = 300
+    max_rho: float = 0.9
 
 
 class SteadyHold:
@@ -53,12 +72,14 @@ class SteadyHold:
 
     def __init__(self, params: HoldParams = HoldParams()) -> None:
         self.params = params
+        self.pairs = np.zeros(0)                # (2, rho_memory, ..., k) squared differences 1 and 2 apart
+        self.paired = 0                         # pairs written so far (kept by reset: the tracker's)
         self.reset()
 
     def reset(self) -> None:
         self.n: np.ndarray | None = None        # (...) samples in the hold
         self.total = np.zeros(0)                # (..., k) their (clipped) sum
-        self.last = np.zeros(0)                 # (..., k) the previous sample
+        self.last: list[np.ndarray] = []        # the previous sample and the one before, (..., k)
         self.diffs = np.zeros(0)                # (memory, ..., k) squared successive differences
         self.written = 0                        # differences written so far
         self.cusum = np.zeros(0)                # (2, ..., k): up and down, per axis
@@ -67,11 +88,49 @@ class SteadyHold:
         self.t: float | None = None
         self.out = np.zeros(0)
 
-    def noise(self) -> np.ndarray | None:
-        """The noise variance per axis, ``(..., k)``, once a few differences are in."""
+    def correlation(self) -> np.ndarray:
+        """The noise's correlation from one frame to the next, ``(...)`` (one for the axes
+        together), 0 until enough pairs are in.  From the ratio of the mean squared
+        differences two and one frames apart, each mean over those within three of its own
+        deviations (the median's), so that a move or a tracker's jump weighs little; less
+        its standard error."""
+        shape = self.pairs.shape[2:-1]
+        if self.paired < 30:
+            return np.zeros(shape)
+        k = min(self.paired, self.params.rho_memory)
+        means = []
+        for i in (0, 1):
+            d = np.moveaxis(self.pairs[i, :k], 0, -1).reshape(*shape, -1)
+            scale = np.median(d, axis=-1, keepdims=True) / MEDIAN_CHI2_1
+            kept = d <= 9.0 * scale
+            means.append((d * kept).sum(axis=-1) / np.maximum(kept.sum(axis=-1), 1))
+        rho = means[1] / np.maximum(means[0], 1e-18) - 1.0
+        # less the estimate's own standard error (for Gaussian AR(1) noise, simulated: 1.4 /
+        # sqrt(samples) at rho 0, 1.8 at 0.7), so that independent noise reads as none
+        rho = rho - (1.4 + 0.6 * np.clip(rho, 0.0, 1.0)) / np.sqrt(k * self.pairs.shape[-1])
+        return np.clip(rho, 0.0, self.params.max_rho)
+
+    def noise(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The noise variance per axis and its long-run variance (a sum of ``n`` samples'
+        variance over ``n``), ``(..., k)`` each, once a few differences are in."""
         if self.written < 5:
             return None
-        return np.median(self.diffs[: min(self.written, self.params.memory)], axis=0) / (2 * MEDIAN_CHI2_1)
+        one = np.median(self.diffs[: min(self.written, self.params.memory)], axis=0)
+        rho = self.correlation()[..., None]
+        var = one / MEDIAN_CHI2_1 / (2 * (1 - rho))
+        return var, var * (1 + rho) / (1 - rho)
+
+    def _difference(self, x: np.ndarray) -> None:
+        p = self.params
+        one = (x - self.last[0]) ** 2
+        self.diffs[self.written % p.memory] = one
+        self.written += 1
+        if len(self.last) == 2:
+            if self.pairs.shape[2:] != x.shape:
+                self.pairs, self.paired = np.zeros((2, p.rho_memory, *x.shape)), 0
+            self.pairs[:, self.paired % p.rho_memory] = (one, (x - self.last[1]) ** 2)
+            self.paired += 1
+        self.last = [x.copy(), self.last[0]]
 
     def held(self) -> np.ndarray:
         """Whether each element's output is a hold's mean (else the moving path's), ``(...)``."""
@@ -86,7 +145,7 @@ class SteadyHold:
         moving = x if moving is None else np.asarray(moving, dtype=float)
         p = self.params
         if self.n is None:
-            self.n, self.total, self.last = np.ones(x.shape[:-1]), x.copy(), x.copy()
+            self.n, self.total, self.last = np.ones(x.shape[:-1]), x.copy(), [x.copy()]
             self.diffs = np.zeros((p.memory, *x.shape))
             self.cusum, self.count = np.zeros((2, *x.shape)), np.zeros((2, *x.shape))
             self.since = np.zeros((2, *x.shape, x.shape[-1]))
@@ -95,17 +154,18 @@ class SteadyHold:
         if self.t is not None and t <= self.t:          # the same frame again
             return self.out.copy()
         self.t = t
-        self.diffs[self.written % p.memory] = (x - self.last) ** 2
-        self.written += 1
-        self.last = x.copy()
+        self._difference(x)
         mean = self.total / self.n[..., None]
-        var = self.noise()
-        if var is None:
+        levels = self.noise()
+        if levels is None:
             self.total, self.n = self.total + x, self.n + 1
         else:
-            sd = np.sqrt(np.maximum(var, 1e-18) * (1 + 1 / self.n[..., None]))
+            var, long_run = levels
+            # the residual from the hold's mean: the sample's own noise and the mean's
+            sd = np.sqrt(np.maximum(var + long_run / self.n[..., None], 1e-18))
+            sd_run = np.sqrt(np.maximum(long_run * (1 + 1 / self.n[..., None]), 1e-18))
             residual = x - mean
-            z = residual / sd
+            z = residual / sd_run
             self.total = self.total + mean + np.clip(residual, -p.clip * sd, p.clip * sd)
             self.n = self.n + 1
             self._cusum(x, z)

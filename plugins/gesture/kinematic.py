@@ -154,6 +154,20 @@ def hand_landmarks(joints: Joints, side: str) -> np.ndarray:
 FOREARM_JOINTS = frozenset(p + s for p in ("Elbow", "Wrist", "Hand") for s in ("Left", "Right"))
 
 
+def correlated(white: np.ndarray, rho: float) -> np.ndarray:
+    """Independent draws ``white`` (frames along axis 0) made into a stationary AR(1) process
+    of the same standard deviation, ``rho`` its correlation from one frame to the next (0:
+    ``white`` itself): a tracker's error that changes smoothly rather than afresh."""
+    if rho <= 0:
+        return white
+    keep = math.sqrt(1 - rho * rho)
+    x = np.empty_like(white)
+    x[0] = white[0]
+    for k in range(1, len(white)):
+        x[k] = rho * x[k - 1] + keep * white[k]
+    return x
+
+
 @dataclass(frozen=True)
 class KinectNoise:
     """What a Kinect v2 adds to the true joints, per joint and frame.
@@ -197,14 +211,9 @@ class KinectNoise:
                dt: float = 1 / 30) -> Joints:
         """Each joint's error on each of ``frames`` frames ``dt`` apart: ``(frames, *shape, 3)``."""
         rho = math.exp(-dt / self.tau) if self.tau > 0 else 0.0
-        keep = math.sqrt(1 - rho * rho)
         out = {}
         for n in names:
-            white = rng.normal(0.0, self.sigma(n), (frames, *shape, 3))
-            x = np.empty_like(white)
-            x[0] = white[0]
-            for k in range(1, frames):
-                x[k] = rho * x[k - 1] + keep * white[k]
+            x = correlated(rng.normal(0.0, self.sigma(n), (frames, *shape, 3)), rho)
             if self.outlier_rate > 0:
                 hit = rng.random((frames, *shape, 1)) < self.outlier_rate
                 x = x + hit * rng.uniform(-self.outlier, self.outlier, (frames, *shape, 3))
