@@ -20,7 +20,10 @@ plugin.  Run from the repository root:
   person on a crop scaled to its input, so its error is a share of the person's size,
   about the same in metres near the camera and far from it.  The median over the people's
   joints and the 90th percentile (the arms the model is unsure of: crossed, behind someone)
-  apart.  Two conditions: the sensor's changes alone, and those with the sway.  Dev:
+  apart.  In video mode the model smooths across frames, so its jitter is correlated from
+  frame to frame: the autocorrelation of each joint's sequence at a few lags, and the AR(1)
+  process it fits (what ``benchmarks/pointing.py`` simulates).  Two conditions: the
+  sensor's changes alone, and those with the sway.  Dev:
   perturbation seeds 0-19, test: 100-119; nothing is chosen on them here, but
   ``benchmarks/pointing.py`` drives its simulated 13-dot test with the dev figures on dev
   and the test figures on test.
@@ -167,7 +170,8 @@ def jitter(split: str, quick: bool, sway: bool = True, mode: str = "image") -> d
     found = spreads(split, quick, sway, mode)
     groups = {"ends": ENDS, "forearm": FOREARM}
     own: dict[str, list[np.ndarray]] = {g: [] for g in groups}
-    common, scale, px = [], [], []
+    own_seq: dict[str, list[np.ndarray]] = {g: [] for g in groups}      # (copies, 3) each, in order
+    common, scale, px, common_seq = [], [], [], []
     for s in found:
         names = [n for n in (*ENDS, *FOREARM) if n in s.joints and len(s.joints[n])]
         if len(names) < 3:
@@ -179,9 +183,11 @@ def jitter(split: str, quick: bool, sway: bool = True, mode: str = "image") -> d
         grow = np.einsum("kji,ji->k", stack - centroid[:, None], rel) / (rel ** 2).sum()
         rest = stack - (centroid[:, None] + grow[:, None, None] * rel)
         common.append(centroid.std(axis=0))
+        common_seq.append(centroid)
         scale.append(float(grow.std()))
         for g, members in groups.items():
             own[g] += [rest[:, i].std(axis=0) for i, n in enumerate(names) if n in members]
+            own_seq[g] += [rest[:, i] for i, n in enumerate(names) if n in members]
         px.append(np.sqrt(((s.pixels - s.pixels.mean(axis=0)) ** 2).mean()))
 
     def summary(spreads: list[np.ndarray]) -> dict[str, np.ndarray]:
@@ -192,9 +198,66 @@ def jitter(split: str, quick: bool, sway: bool = True, mode: str = "image") -> d
 
     return {"split": split, "people": [(s.photo, round(s.distance, 2)) for s in found],
             "own": {g: summary(v) for g, v in own.items()}, "common": summary(common),
+            "correlation": {**{g: correlation(v) for g, v in own_seq.items()},
+                            "common": correlation(common_seq)},
             "scale": float(np.median(scale)) if scale else math.nan,
             "px": float(np.median(px)) if px else math.nan, "joints": {g: len(v) for g, v in own.items()},
             "copies": len(list(SEEDS[split])[: 6 if quick else None]), "sway": sway, "mode": mode}
+
+
+LAGS = (1, 2, 3, 5)
+
+
+def autocorrelation(seqs: list[np.ndarray], lags: tuple[int, ...] = LAGS) -> np.ndarray:
+    """The pooled autocorrelation at ``lags`` of sequences ``(copies, axes)``: each axis of
+    each sequence about its own mean, the lagged products and the squares summed over all of
+    them before dividing (so a short or quiet sequence weighs by what it holds)."""
+    num, den = np.zeros(len(lags)), 0.0
+    for s in seqs:
+        d = s - s.mean(axis=0)
+        den += float((d ** 2).sum())
+        for i, k in enumerate(lags):
+            if len(d) > k:
+                num[i] += float((d[k:] * d[:-k]).sum())
+    return num / den if den > 0 else np.full(len(lags), math.nan)
+
+
+def ar1_fit(lag1: float, frames: int, draws: int = 4000) -> tuple[float, float]:
+    """The AR(1) process (frame-to-frame correlation ``rho``) whose ``frames``-frame sequences,
+    each taken about its own mean as :func:`autocorrelation` takes them, give ``lag1`` on
+    average; and ``level``: its standard deviation over the spread such a sequence shows
+    about its own mean (a short correlated sequence wanders less about its mean than the
+    process does, and its lag-1 autocorrelation reads low, by about (1 + 4 rho) / frames).
+    Found on simulated sequences over a grid of rho (seeded, the same every run)."""
+    if not math.isfinite(lag1) or frames < 4:
+        return math.nan, math.nan
+    rng = np.random.default_rng(0)
+    white = rng.normal(size=(draws, frames))
+    best = (math.inf, 0.0, 1.0)
+    for rho in np.arange(0.0, 0.96, 0.01):
+        x = np.empty_like(white)
+        x[:, 0] = white[:, 0]
+        for k in range(1, frames):
+            x[:, k] = rho * x[:, k - 1] + math.sqrt(1 - rho * rho) * white[:, k]
+        d = x - x.mean(axis=1, keepdims=True)
+        r1 = float((d[:, 1:] * d[:, :-1]).sum() / (d ** 2).sum())
+        level = 1.0 / float(np.sqrt((d ** 2).sum(axis=1) / frames).mean())
+        if abs(r1 - lag1) < best[0]:
+            best = (abs(r1 - lag1), float(rho), level)
+    return best[1], best[2]
+
+
+def correlation(seqs: list[np.ndarray]) -> dict:
+    """Temporal correlation of jitter sequences (one per joint or person, frames in order):
+    the pooled autocorrelation at :data:`LAGS`, the AR(1) fitted to its lag 1 (``rho``,
+    ``level``: see :func:`ar1_fit`) and its correlation time at 30 frames a second."""
+    seqs = [s for s in seqs if len(s) > max(LAGS)]
+    if not seqs:
+        return {"lags": np.full(len(LAGS), math.nan), "rho": math.nan, "level": math.nan, "tau": math.nan}
+    r = autocorrelation(seqs)
+    rho, level = ar1_fit(float(r[0]), int(np.median([len(s) for s in seqs])))
+    tau = -(1 / 30) / math.log(rho) if 0 < rho < 1 else 0.0
+    return {"lags": r, "rho": rho, "level": level, "tau": tau}
 
 
 # -- live -------------------------------------------------------------------------------------
@@ -306,6 +369,16 @@ def jitter_rows(j: dict[str, dict], label: str) -> list[Row]:
                 "x / y, depth (mm); scale",
                 f"dev {_mm(d['common']['median'])}, {d['scale'] * 100:.1f} %; "
                 f"test {_mm(t['common']['median'])}, {t['scale'] * 100:.1f} %", "-", "info"))
+    def corr(c: dict) -> str:
+        lags = " / ".join(f"{v:.2f}" for v in c["lags"])
+        return f"{lags}, rho {c['rho']:.2f} ({c['tau'] * 1000:.0f} ms), level x{c['level']:.2f}"
+
+    for g in ("ends", "forearm", "common"):
+        what = "the whole body's shift" if g == "common" else f"each joint's own, {g}"
+        out.append((f"pose jitter, {label}, frame-to-frame correlation, {what}: autocorrelation at lags "
+                    f"{' / '.join(str(k) for k in LAGS)}; AR(1) fit (correlation time); its level over the "
+                    "measured spread",
+                    f"dev {corr(d['correlation'][g])}; test {corr(t['correlation'][g])}", "-", "info"))
     out.append((f"pose jitter, {label}, landmarks in image pixels (RMS per axis, median person)",
                 f"dev {d['px']:.2f} / test {t['px']:.2f} px", "-", "info"))
     return out
@@ -359,6 +432,12 @@ def main(argv: list[str] | None = None) -> int:
         "person's crop (where it was) fed to a video-mode Pose of their own (tracked across frames, "
         "MediaPipe's landmark smoothing at its assumed 30 frames a second); the other rows: static-image "
         "mode, each copy on its own",
+        "frame-to-frame correlation: each joint's own part (and the whole body's shift) over the copies "
+        "in seed order, pooled over joints, axes and people, each sequence about its own mean; the AR(1) "
+        "fit is the process whose sequences of that length, taken the same way, give the pooled lag-1 "
+        "value on average (a short sequence reads low), and its level the factor from the spread measured "
+        "about a sequence's own mean to the process's standard deviation; image mode's copies are "
+        "independent by construction, so its values show what the estimate reads for none",
         "Pose's points alone (no hand model): the hand tip is Pose's index knuckle; "
         "ends: shoulders, hand tips, head; forearm: elbows, wrists, hands; the whole body: the shift and "
         "scale of those joints together on a copy; 'own': what is left of each joint's; depth: along the "
