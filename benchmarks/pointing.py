@@ -60,6 +60,7 @@ from rosa.plugins.gesture.kinematic import (  # noqa: E402
     KinectNoise,
     Person,
     corrected_aim,
+    correlated,
     hand_landmarks,
     min_jerk,
 )
@@ -103,19 +104,32 @@ class PoseJitter:
     noise model with :class:`KinectNoise`'s ``offsets`` and ``jitter``: each joint's own
     (``ends``, ``forearm``) and the whole body's shift (``common``, one draw for every joint
     of a frame), each per camera axis (x, y, depth) in metres, the camera in front of the
-    person looking at them.  Frames are independent (the model sees each frame afresh); the
-    constant per-person offset is KinectNoise's (an assumption: the model's own bias is
-    unmeasured)."""
+    person looking at them.  ``rho``: each part's correlation from one frame to the next, an
+    AR(1) process (``kinematic.correlated``, as the Kinect's): about none in image mode (the
+    model sees each frame afresh), a half and more in video mode (it smooths across frames).
+    The figures are the spreads pose.py measures about each sequence's mean times the
+    ``level`` its AR(1) fit gives (a short sequence, more so a correlated one, spreads less
+    about its own mean than the process does).  The constant per-person offset is
+    KinectNoise's (an assumption: the model's own bias is unmeasured)."""
 
     ends: np.ndarray
     forearm: np.ndarray
     common: np.ndarray
+    rho: dict[str, float]
     offset: float = KinectNoise.offset
 
     @classmethod
     def of(cls, figures: dict, stat: str) -> PoseJitter:
-        own = figures["own"]
-        return cls(own["ends"][stat], own["forearm"][stat], figures["common"][stat])
+        own, corr = figures["own"], figures["correlation"]
+
+        def level(part: str) -> float:
+            v = corr[part]["level"]
+            return v if math.isfinite(v) else 1.0
+
+        return cls(own["ends"][stat] * level("ends"), own["forearm"][stat] * level("forearm"),
+                   figures["common"][stat] * level("common"),
+                   {p: (corr[p]["rho"] if math.isfinite(corr[p]["rho"]) else 0.0)
+                    for p in ("ends", "forearm", "common")})
 
     @staticmethod
     def _world(camera_axes: np.ndarray) -> np.ndarray:
@@ -128,9 +142,14 @@ class PoseJitter:
 
     def jitter(self, names: list[str], frames: int, shape: tuple[int, ...], rng: np.random.Generator,
                dt: float = 1 / 30) -> dict:
-        body = rng.normal(0.0, self._world(self.common), (frames, *shape, 3))
-        return {n: body + rng.normal(0.0, self._world(self.forearm if n in FOREARM_JOINTS else self.ends),
-                                     (frames, *shape, 3)) for n in names}
+        # rho is per frame at pose.py's 30 frames a second, as this benchmark's RATE
+        body = correlated(rng.normal(0.0, self._world(self.common), (frames, *shape, 3)), self.rho["common"])
+        out = {}
+        for n in names:
+            part = "forearm" if n in FOREARM_JOINTS else "ends"
+            own = rng.normal(0.0, self._world(getattr(self, part)), (frames, *shape, 3))
+            out[n] = body + correlated(own, self.rho[part])
+        return out
 
 
 def noise(condition: str) -> KinectNoise:
@@ -366,12 +385,16 @@ def pose_figures(quick: bool) -> dict | str:
     except ImportError as exc:
         return f"not measured: {exc} (./setup.sh installs the camera models)"
     try:
-        return {split: pose.jitter(split, quick, sway=True) for split in ("dev", "test")}
+        return {mode: {split: pose.jitter(split, quick, sway=True, mode=mode) for split in ("dev", "test")}
+                for mode in POSE_MODES}
     except FileNotFoundError as exc:
         return f"not measured: {exc}"
 
 
 POSE_STATS = {"median": "typical joint", "p90": "unsure arm"}
+# Pose's modes (the camera side's pose_mode): video, the default, first; the settings are
+# chosen with its jitter, and image mode is measured with them and the raw ray only
+POSE_MODES = {"video": "video mode", "image": "image mode (option)"}
 
 
 def choose_camera(lanes: Lanes, method: str) -> dict:
@@ -407,34 +430,39 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
 
 
 def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
-    """The 13-dot test and the table's selections with the pose model's jitter: that of its
-    typical joint (the median) and of the arms it is unsure of (the 90th percentile), with the
-    Kinect's settings and with the camera source's own, chosen here on dev."""
+    """The 13-dot test and the table's selections with the pose model's jitter, in each of
+    Pose's modes: that of its typical joint (the median) and of the arms it is unsure of (the
+    90th percentile); in video mode (the default) raw, with the Kinect's settings and with the
+    camera source's own, chosen here on dev with video mode's typical jitter; in image mode
+    raw and with the camera's."""
     figures = pose_figures(quick)
     if isinstance(figures, str):
         return figures
     method = chosen["method"]
     kinect = PointingConfig(ray=method, filter=chosen["filter"], hysteresis=chosen["margin"], dwell=dwell)
     dots, table, camera = {}, {}, None
-    for stat in POSE_STATS:
-        kn = {split: PoseJitter.of(f, stat) for split, f in figures.items()}
-        lanes = {split: table_lanes(split, "pose", method, quick, kn[split]) for split in ("dev", "test")}
-        if camera is None:           # chosen with the typical joint's jitter, the first stat
-            camera = choose_camera(lanes["dev"], method)
-        settings = {"kinect": kinect, "unheld": camera["unheld"], "camera": camera["config"]}
-        for m in POSE_METHODS:
-            progress(f"13-dot test, pose jitter ({stat}): {m} ...")
+    for mode in POSE_MODES:
+        for stat in POSE_STATS:
+            kn = {split: PoseJitter.of(f, stat) for split, f in figures[mode].items()}
+            lanes = {split: table_lanes(split, "pose", method, quick, kn[split]) for split in ("dev", "test")}
+            if camera is None:     # chosen with video mode's typical jitter, the first mode and stat
+                camera = choose_camera(lanes["dev"], method)
+            settings = {"kinect": kinect, "unheld": camera["unheld"], "camera": camera["config"]}
+            if mode != "video":
+                settings = {"camera": camera["config"]}
+            for m in POSE_METHODS:
+                progress(f"13-dot test, pose jitter ({mode}, {stat}): {m} ...")
+                for split in ("dev", "test"):
+                    dots[mode, stat, m, split, "raw"] = spread_accuracy(
+                        dot_points(m, split, "pose", "arm", None, quick, kn[split]))
+                    for name, c in settings.items():
+                        dots[mode, stat, m, split, name] = spread_accuracy(
+                            dot_points(m, split, "pose", "arm", c.filter, quick, kn[split], c.anchor, c.hold))
             for split in ("dev", "test"):
-                dots[stat, m, split, "raw"] = spread_accuracy(
-                    dot_points(m, split, "pose", "arm", None, quick, kn[split]))
+                progress(f"table, pose jitter ({mode}, {stat}), {split} ...")
                 for name, c in settings.items():
-                    dots[stat, m, split, name] = spread_accuracy(
-                        dot_points(m, split, "pose", "arm", c.filter, quick, kn[split], c.anchor, c.hold))
-        for split in ("dev", "test"):
-            progress(f"table, pose jitter ({stat}), {split} ...")
-            for name, c in settings.items():
-                table[stat, split, name] = run_table(lanes[split], method, c.filter, c.hysteresis, c.dwell,
-                                                     c.anchor, c.hold)
+                    table[mode, stat, split, name] = run_table(lanes[split], method, c.filter, c.hysteresis,
+                                                               c.dwell, c.anchor, c.hold)
     assert camera is not None
     return {"figures": figures, "dots": dots, "table": table, "camera": camera}
 
@@ -521,41 +549,56 @@ def pose_rows(r: dict) -> list[harness.Row]:
     posed, c = r["pose"], r["chosen"]
     if isinstance(posed, str):
         return [("pose model keypoint jitter on real photos (camera side)", posed, "-", "info")]
-    f = posed["figures"]
     out: list[harness.Row] = []
-    for stat, what in POSE_STATS.items():
-        out.append((f"pose model keypoint jitter on real photos (camera side), {what} ({stat}): each "
-                    "joint's own, ends; forearm; the whole body's shift (x / y, depth, mm)",
-                    "; ".join(f"{sp} {_mm(f[sp]['own']['ends'][stat])}; "
-                              f"{_mm(f[sp]['own']['forearm'][stat])}; {_mm(f[sp]['common'][stat])}"
+    for mode, mname in POSE_MODES.items():
+        f = posed["figures"][mode]
+        for stat, what in POSE_STATS.items():
+            out.append((f"pose model keypoint jitter on real photos (camera side), {mname}, {what} ({stat}): "
+                        "each joint's own, ends; forearm; the whole body's shift (x / y, depth, mm)",
+                        "; ".join(f"{sp} {_mm(f[sp]['own']['ends'][stat])}; "
+                                  f"{_mm(f[sp]['own']['forearm'][stat])}; {_mm(f[sp]['common'][stat])}"
+                                  for sp in ("dev", "test")), "-", "info"))
+        out.append((f"pose model keypoint jitter, {mname}: correlation from frame to frame (AR(1) fit), "
+                    "ends / forearm / the whole body's shift; the level over the measured spread",
+                    "; ".join(f"{sp} " + " / ".join(f"{f[sp]['correlation'][g]['rho']:.2f}"
+                                                    for g in ("ends", "forearm", "common"))
+                              + ", x" + " / ".join(f"{f[sp]['correlation'][g]['level']:.2f}"
+                                                  for g in ("ends", "forearm", "common"))
                               for sp in ("dev", "test")), "-", "info"))
+    hold = ", steady hold" if posed["camera"]["config"].hold else ""
     kinds = {"raw": "raw", "kinect": "Kinect's settings", "unheld": "camera's One Euro alone",
-             "camera": "camera's settings" + (", steady hold" if posed["camera"]["config"].hold else "")}
-    for stat, what in POSE_STATS.items():
-        for method in POSE_METHODS:
-            for kind, label in kinds.items():
-                dev = posed["dots"][stat, method, "dev", kind]
-                test = posed["dots"][stat, method, "test", kind]
-                target, result = "-", "info"
-                if method == c["method"] and kind == "camera":
-                    target, result = f"<= {SPREAD_TARGET} cm", verdict(test[0] <= SPREAD_TARGET)
-                out.append((f"13-dot spread at 2.5 m, pose jitter ({what}), {method}, {label}",
-                            f"dev {_cm(dev, 0)} / test {_cm(test, 0)} cm", target, result))
-        for kind, label in list(kinds.items())[1:]:
-            dv, t = posed["table"][stat, "dev", kind], posed["table"][stat, "test", kind]
-            dwell = {"camera": posed["camera"]["config"], "unheld": posed["camera"]["unheld"]}.get(
-                kind, r["defaults"]).dwell
-            name = f"table, pose jitter ({what}), {c['method']}, {label}"
-            out += [
-                (f"{name}: selections right", f"dev {dv['ok']}/{dv['trials']} / test {t['ok']}/{t['trials']}",
-                 "every cell", verdict(t["ok"] == t["trials"])),
-                (f"{name}: time to select (median / p95 / max)",
-                 f"test {t['median']:.2f} / {t['p95']:.2f} / {t['max']:.2f} s (dev p95 {dv['p95']:.2f})",
-                 f"p95 <= {dwell + EXTRA_TARGET:.1f} s", verdict(t["p95"] <= dwell + EXTRA_TARGET)),
-                (f"{name}: cell changes in a 2 s hold",
-                 f"dev {dv['changes']} / test {t['changes']} (trials with any: {t['changed_trials']})", "0",
-                 verdict(t["changes"] == 0)),
-            ]
+             "camera": "camera's settings" + hold}
+    for mode, mname in POSE_MODES.items():
+        for stat, what in POSE_STATS.items():
+            for method in POSE_METHODS:
+                for kind, label in kinds.items():
+                    if (mode, stat, method, "dev", kind) not in posed["dots"]:
+                        continue
+                    dev = posed["dots"][mode, stat, method, "dev", kind]
+                    test = posed["dots"][mode, stat, method, "test", kind]
+                    target, result = "-", "info"
+                    if method == c["method"] and kind == "camera":
+                        target, result = f"<= {SPREAD_TARGET} cm", verdict(test[0] <= SPREAD_TARGET)
+                    out.append((f"13-dot spread at 2.5 m, pose jitter ({mname}, {what}), {method}, {label}",
+                                f"dev {_cm(dev, 0)} / test {_cm(test, 0)} cm", target, result))
+            for kind, label in list(kinds.items())[1:]:
+                if (mode, stat, "dev", kind) not in posed["table"]:
+                    continue
+                dv, t = posed["table"][mode, stat, "dev", kind], posed["table"][mode, stat, "test", kind]
+                dwell = {"camera": posed["camera"]["config"], "unheld": posed["camera"]["unheld"]}.get(
+                    kind, r["defaults"]).dwell
+                name = f"table, pose jitter ({mname}, {what}), {c['method']}, {label}"
+                out += [
+                    (f"{name}: selections right",
+                     f"dev {dv['ok']}/{dv['trials']} / test {t['ok']}/{t['trials']}",
+                     "every cell", verdict(t["ok"] == t["trials"])),
+                    (f"{name}: time to select (median / p95 / max)",
+                     f"test {t['median']:.2f} / {t['p95']:.2f} / {t['max']:.2f} s (dev p95 {dv['p95']:.2f})",
+                     f"p95 <= {dwell + EXTRA_TARGET:.1f} s", verdict(t["p95"] <= dwell + EXTRA_TARGET)),
+                    (f"{name}: cell changes in a 2 s hold",
+                     f"dev {dv['changes']} / test {t['changes']} (trials with any: {t['changed_trials']})",
+                     "0", verdict(t["changes"] == 0)),
+                ]
     return out
 
 
@@ -574,7 +617,7 @@ def camera_notes(r: dict) -> list[str]:
     same = (CAMERA_POINTING.filter, CAMERA_POINTING.anchor, CAMERA_POINTING.hysteresis,
             CAMERA_POINTING.dwell, CAMERA_POINTING.hold) == (f, a, k.hysteresis, k.dwell, h)
     return [
-        f"camera source chosen on the dev table with the typical joint's pose jitter ({cam['tried']} "
+        f"camera source chosen on the dev table with video mode's typical pose jitter ({cam['tried']} "
         f"filter, anchor, hysteresis, dwell and hold sets tried): table point running median of {f.median}, "
         f"One Euro min_cutoff {f.min_cutoff:g} Hz, beta {f.beta:g}; shoulder anchor {anchor}; hysteresis "
         f"{k.hysteresis:g} cell (under 0.5, so that a neighbouring cell stays reachable); "
@@ -611,9 +654,13 @@ def notes(r: dict) -> list[str]:
         "hand model's jitter is unmeasured); a Kinect gives none, so it is not a candidate",
         "pose jitter: benchmarks/pose.py's figures (zidane.jpg and bus.jpg under sensor noise and sway, "
         "dev seeds for the dev persons, test seeds for the test persons), in metres whatever the "
-        "distance, the camera in front of the person, each frame independent, the same 1 cm "
-        "per-person offset as the Kinect's (assumption); rows with the Kinect's settings use its dev "
-        "choice above, rows with the camera's those chosen below",
+        "distance, the camera in front of the person; video mode (the camera side's default) and image "
+        "mode (pose_mode: image), each part's jitter an AR(1) process with the correlation pose.py fits "
+        "(kinematic.correlated, as the Kinect's), its level the measured spread times the fit's level; "
+        "the same 1 cm per-person offset as the Kinect's (assumption); video mode's smoothing is "
+        "simulated as noise only (its lag on a real move is not); rows with the Kinect's settings use "
+        "its dev choice above, rows with the camera's those chosen below (image mode: the same "
+        "settings, one CAMERA_POINTING for both modes)",
         *camera_notes(r),
         "13-dot targets: 3 x 3 over 2.0 x 1.2 m centred 1.4 m above the floor, and 4 between (assumption)",
         "table: the user stands at the near edge, 0.3 m from it, the arm 97 % straight; each trial starts "
