@@ -21,8 +21,9 @@
         hysteresis: 0.4             # cells a spot must go past a cell's edge to leave it
         anchor: false               # or a filter like filter's: the shoulder smoothed on its
                                     # own moves the ray (a camera's whole-body shift)
-        hold: false                 # or {drift, threshold, settle, memory, clip}: the steady
-                                    # hold's mean while the point holds still (hold.py)
+        hold: false                 # or {drift, threshold, settle, memory, clip, rho_memory,
+                                    # max_rho}: the steady hold's mean while the point holds
+                                    # still (hold.py; max_rho 0: frames taken as independent)
         hand_states: [finger]       # hand states that point (Kinect "lasso" is finger)
         extended: 0.9               # or, with no hand state, an arm this straight
         stop: {hold: 0.3, above: 0.1}   # both hands up; false: no stop gesture
@@ -59,7 +60,9 @@ FILTER = {"type": "object", "additionalProperties": False,
 HOLD = {"type": "object", "additionalProperties": False,
         "properties": {"drift": {"type": "number", "minimum": 0}, "threshold": POSITIVE, "clip": POSITIVE,
                        "settle": {"type": "integer", "minimum": 1},
-                       "memory": {"type": "integer", "minimum": 5}}}
+                       "memory": {"type": "integer", "minimum": 5},
+                       "rho_memory": {"type": "integer", "minimum": 30},
+                       "max_rho": {"type": "number", "minimum": 0, "exclusiveMaximum": 1}}}
 SCHEMA: dict[str, Any] = {
     "type": "object", "additionalProperties": False,
     "properties": {
