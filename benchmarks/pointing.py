@@ -31,10 +31,12 @@ condition (3 times the jitter, and outliers) is an assumption, said so in the no
   compared with the choice.
 * With the pose model's jitter: the 13-dot test and the table again, the joints' noise now
   what ``benchmarks/pose.py`` measures of MediaPipe Pose on real photos (dev copies for the
-  dev persons, test copies for the test ones), seen by a webcam in front of the person:
-  with the Kinect's settings, and with the camera source's own
-  (``rosa.plugins.gesture.pointer.CAMERA_POINTING``: filter, hysteresis, dwell and the
-  shoulder anchor), chosen on the dev table with the typical joint's jitter.
+  dev persons, test copies for the test ones), seen by a webcam in front of the person, in
+  both of Pose's modes, each with the frame-to-frame correlation pose.py measures (an AR(1)
+  process): in video mode (the default) with the Kinect's settings and with the camera
+  source's own (``rosa.plugins.gesture.pointer.CAMERA_POINTING``: filter, hysteresis,
+  dwell, the shoulder anchor and the steady hold), chosen on the dev table with video
+  mode's typical jitter; in image mode (an option) with those same camera settings.
 """
 
 from __future__ import annotations
