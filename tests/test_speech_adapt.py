@@ -88,12 +88,15 @@ def test_a_voice_is_written_and_read_back(tmp_path, enrolled):
     assert np.all(voice.variances > 0.99e-4) and not np.allclose(voice.variances, AcousticModel().var)
 
 
-def test_a_voice_changes_the_model_not_the_search_the_workstation_set(tmp_path, vocab):
+def test_a_voice_widens_the_word_beam_and_costs_phones_unless_the_workstation_set_them(tmp_path, vocab):
     own = Voice(AcousticModel().means).write(tmp_path / "user-2.means")
     plain = PocketsphinxRecognizer(vocab)
     default = plain.decoder.config["fwdflatwbeam"]
+    assert plain.decoder.config["pip"] == 1.0
     plain.use_voice(own)
     assert plain.decoder.config["mean"] == str(own)
+    assert plain.decoder.config["fwdflatwbeam"] < default and plain.decoder.config["pip"] < 1.0
+    plain.use_voice(None)                   # signed out: the model's own means and search
     assert plain.decoder.config["fwdflatwbeam"] == default and plain.decoder.config["pip"] == 1.0
     chosen = PocketsphinxRecognizer(vocab, options={"fwdflatwbeam": 1e-30, "pip": 0.5})
     chosen.use_voice(own)

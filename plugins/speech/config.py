@@ -17,7 +17,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
             "go_on": 0.5, "go_on_max": 0.21, "pause": 0.33, "pause_max": 0.12, "max_length": 10.0,
             "min_voiced": 0.12, "complete_confidence": 0.7},
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
-            "decoder": {}},
+            "decoder": {}, "adapted": {"fwdflatwbeam": 1e-40, "pip": 0.1}},
     "nlu": {"min_confidence": 0.45},
     "adapt": {"online": True, "every": 10, "min_confidence": 0.8},
     "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
@@ -86,7 +86,11 @@ SCHEMA: dict[str, Any] = {
                         "description": "noise suppression strength, 0 for none"},
             "decoder": {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean"]},
                         "description": "pocketsphinx options on top of the recogniser's own, "
-                                       "e.g. {fwdflatlw: 9, wip: 0.2}"}}},
+                                       "e.g. {fwdflatlw: 9, wip: 0.2}"},
+            "adapted": {"type": "object", "additionalProperties": {"type": ["number", "string", "boolean"]},
+                        "description": "pocketsphinx options of the domain search with a person's "
+                                       "adapted voice, unless decoder sets them: a wider word "
+                                       "beam (fwdflatwbeam) and a phone insertion penalty (pip)"}}},
         "nlu": {"type": "object", "additionalProperties": False, "properties": {
             "min_confidence": {"type": "number", "minimum": 0, "maximum": 1}}},
         "adapt": {"type": "object", "additionalProperties": False, "properties": {

@@ -304,7 +304,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
                                "quick_silence", "max_length")}))
-    recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"), stt["nbest"])
+    recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"), stt["nbest"],
+                                        stt["adapted"])
     detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig.of(c), CommandEnd(understand, Pauses.of(vad)))

@@ -19,6 +19,14 @@ enough to run at every pause.  The ``decoder`` options of the config go on top o
 language weight of this search is ``fwdflatlw`` (``lw`` changes only the confidences: the
 words' posteriors in the lattice).
 
+With a person's adapted voice the domain search takes the ``adapted`` options as well
+(:data:`.config.DEFAULTS`, unless ``decoder`` sets them): a wider word beam (``fwdflatwbeam``),
+since the adapted model scores the right words more surely and more of their ends are worth
+keeping alive, and a penalty on each phone (``pip``), so that a short consonant model fitted
+to this voice does not win a few frames of a vowel's onset ("the E" heard as "the B").  With
+the model's own means either makes more errors, so neither is set then.  The benchmark's dev
+split chose them (``benchmarks/RESULTS.md``).
+
 A little noise (``dither``) is added to every frame: digital silence, as from a synthesiser
 or a muted input, otherwise throws the recogniser's noise and level estimates off.
 """
@@ -32,6 +40,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from .config import DEFAULTS
 from .errors import SpeechError
 from .vocab import Vocabulary, model_path
 from .voices import variances_file, weights_file
@@ -71,7 +80,8 @@ class PocketsphinxRecognizer:
     """One decoder, one segment at a time; cepstral normalisation carries over segments."""
 
     def __init__(self, vocab: Vocabulary | None, model: str = "domain", dither: float = 100.0,
-                 options: dict[str, object] | None = None, nbest: int = 20) -> None:
+                 options: dict[str, object] | None = None, nbest: int = 20,
+                 adapted: dict[str, object] | None = None) -> None:
         try:
             import pocketsphinx  # noqa: F401
         except ImportError:
@@ -97,6 +107,9 @@ class PocketsphinxRecognizer:
         self.segments = 0
         config |= options
         self.options = options
+        # the search with an adapted voice (see the module); what the workstation set wins
+        chosen = DEFAULTS["stt"]["adapted"] if adapted is None else adapted
+        self.adapted = {k: v for k, v in chosen.items() if k not in options} if model == "domain" else {}
         self.model = model
         self.config = config
         self.decoder = self._decoder(config)
@@ -126,6 +139,7 @@ class PocketsphinxRecognizer:
             if not Path(voice).is_file():
                 raise SpeechError(f"no voice at {voice}")
             config["mean"] = str(voice)
+            config |= self.adapted
             if weights_file(voice).is_file():
                 config["sendump"] = str(weights_file(voice))
             if variances_file(voice).is_file():
