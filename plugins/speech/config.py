@@ -15,7 +15,8 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "vad": {"engine": "silero", "aggressiveness": 2, "threshold": 0.5, "onset": 0.09,
             "pre_roll": 0.3, "hangover": 0.09, "silence": 0.5, "quick_silence": 0.09,
             "go_on": 0.5, "go_on_max": 0.21, "pause": 0.33, "pause_max": 0.12, "max_length": 10.0,
-            "min_voiced": 0.12, "complete_confidence": 0.7},
+            "min_voiced": 0.12, "complete_confidence": 0.7, "above_floor": 12.0, "floor_over": 6.0,
+            "floor_hold": 0.2, "babble_share": 0.9},
     "stt": {"model": "domain", "partial_every": 0.3, "dither": 100.0, "denoise": 2.5, "nbest": 20,
             "decoder": {}, "adapted": {"fwdflatwbeam": 1e-40, "pip": 0.1}},
     "nlu": {"min_confidence": 0.45},
@@ -65,7 +66,16 @@ SCHEMA: dict[str, Any] = {
             "aggressiveness": {"type": "integer", "minimum": 0, "maximum": 3},
             "threshold": {"type": "number", "minimum": 0, "maximum": 1},
             **{k: _SECONDS for k in ("onset", "pre_roll", "hangover", "silence", "quick_silence",
-                                     "go_on_max", "pause_max", "max_length", "min_voiced")},
+                                     "go_on_max", "pause_max", "max_length", "min_voiced",
+                                     "floor_hold")},
+            "above_floor": {"type": "number", "minimum": 0,
+                            "description": "dB the voice must stand above the room's background "
+                                           "(talk behind the user) to keep a segment open; 0: off"},
+            "floor_over": {"type": "number", "exclusiveMinimum": 0,
+                           "description": "seconds the background's level is learnt over"},
+            "babble_share": {"type": "number", "minimum": 0, "maximum": 1,
+                             "description": "share of those seconds the VAD must hear as speech "
+                                            "for the voice to have to stand out of the room"},
             "complete_confidence": {"type": "number", "minimum": 0, "maximum": 1,
                                     "description": "the understanding's least probability for "
                                                    "words to end a command early"},

@@ -129,7 +129,7 @@ class SpeechPipeline:
             gated = self.gate.is_closed(frame.t)
             if gated:
                 frame = Frame(frame.t, _SILENCE)
-            heard = None
+            heard, room = None, frame.samples
             if self.denoise is not None:
                 # the recogniser gets the cleaned audio a frame late; the VAD judges the
                 # newest frame at once, and its time is the one the segment keeps
@@ -137,7 +137,7 @@ class SpeechPipeline:
                 if cleaned is None:
                     continue
                 frame, heard = Frame(frame.t, cleaned.samples), self.denoise.heard
-            for kind, data in self.ep(frame, heard):
+            for kind, data in self.ep(frame, heard, learn=not gated, room=room):
                 if kind == "start":
                     self._start(data)
                 elif kind == "audio":
@@ -303,7 +303,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
-                               "quick_silence", "max_length")}))
+                               "quick_silence", "max_length", "above_floor", "floor_over",
+                               "floor_hold", "babble_share")}))
     recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"), stt["nbest"],
                                         stt["adapted"])
     detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])

@@ -1,7 +1,8 @@
 """Spoken test audio made with espeak-ng: for the tests, the benchmark and `speech say --wav`.
 
 :func:`speak` gives 16 kHz int16 samples of a sentence in a voice and at a rate; :func:`mix`
-adds pink noise at a signal-to-noise ratio measured over the voiced part; :func:`write_wav`
+adds pink noise at a signal-to-noise ratio measured over the voiced part, or another
+background such as :func:`babble` (several people talking at once); :func:`write_wav`
 saves samples.  :func:`speech_end` finds where the voice stops (for latency).
 """
 
@@ -47,15 +48,36 @@ def pink_noise(n: int, rng: np.random.Generator) -> np.ndarray:
     return x / (np.std(x) + 1e-12)
 
 
-def mix(x: np.ndarray, snr_db: float | None, seed: int = 0) -> np.ndarray:
-    """``x`` with pink noise ``snr_db`` below its voiced power (None: unchanged)."""
+_TALK = ["the quick brown fox jumps over the lazy dog and runs away into the woods",
+         "we will meet at the station tomorrow morning before the train leaves for london",
+         "she sells sea shells by the sea shore while the children play in the sand",
+         "please remember to bring your notes and the report to the meeting on friday"]
+
+
+def babble(seconds: float, talkers: int = 4) -> np.ndarray:
+    """``talkers`` espeak-ng voices reading at once, each at the same power, as people talking
+    behind the user (unit power, ``seconds`` long)."""
+    voices = ["en-us+m1", "en-gb+f2", "en-us+m4", "en-gb-x-rp+f1", "en-us+m7", "en-029+f3"]
+    n = int(seconds * RATE)
+    out = np.zeros(n)
+    for k in range(talkers):
+        track = np.concatenate([speak(_TALK[(k + j) % len(_TALK)], voices[k % len(voices)], 160 + 10 * k)
+                                for j in range(len(_TALK))]).astype(np.float64)
+        track = np.roll(np.resize(track, n), k * n // talkers)
+        out += track / (np.sqrt(np.mean(track ** 2)) + 1e-12)
+    return out / np.sqrt(np.mean(out ** 2))
+
+
+def mix(x: np.ndarray, snr_db: float | None, seed: int = 0, noise: np.ndarray | None = None) -> np.ndarray:
+    """``x`` with pink noise, or ``noise`` (unit power, as long as ``x`` at least), ``snr_db``
+    below its voiced power (None: unchanged)."""
     if snr_db is None:
         return x
     v = x.astype(np.float64)
     voiced = v[np.abs(v) > 0.02 * (np.abs(v).max() + 1)]
     power = np.mean(voiced ** 2) if len(voiced) else 1.0
-    noise = pink_noise(len(v), np.random.default_rng(seed)) * np.sqrt(power / 10 ** (snr_db / 10))
-    return np.clip(np.round(v + noise), -32768, 32767).astype(np.int16)
+    n = pink_noise(len(v), np.random.default_rng(seed)) if noise is None else noise[: len(v)]
+    return np.clip(np.round(v + n * np.sqrt(power / 10 ** (snr_db / 10))), -32768, 32767).astype(np.int16)
 
 
 def speech_end(x: np.ndarray) -> float:
