@@ -318,6 +318,15 @@ def test_a_next_best_guess_that_makes_a_whole_command_is_preferred(nlu):
     assert pipe._best(start, pausing=True)[0] == "put the black A"   # the rest may be coming
 
 
+def test_a_next_best_guess_is_preferred_to_a_cube_the_table_lacks(nlu):
+    """A whole command that names a letter no cube on the table carries would be refused;
+    a next best guess naming one the table has is taken instead, to be confirmed."""
+    pipe = assemble(merged({"wake": {"required": False}}), nlu, LETTERS, MicGate(), lambda *a: None)
+    heard = Transcript("give me the black Q", 0.8, ("give me the black Q please", "give me the black O"))
+    assert pipe._best(heard) == ("give me the black O", 0.4)
+    assert pipe._best(Transcript("give me the black Q", 0.8))[0] == "give me the black Q"   # then refused
+
+
 @pytest.mark.slow
 def test_yes_is_heard_and_understood(nlu):
     got = run(nlu, np.concatenate([silence(0.3), speak("yes")]), wake={"required": False})

@@ -212,19 +212,27 @@ class SpeechPipeline:
         return (self.ep.last_voice - self.speech_start) / max(words, 1)
 
     def _best(self, t: Transcript, pausing: bool = False) -> tuple[str, float]:
-        """The recogniser's best words and confidence, unless they make no whole command and
-        one of its next best guesses does (N-best rescoring by the NLU); such a guess gets
-        half the confidence, so the dialogue is likelier to confirm it.  During a pause, words
-        that may go on ("put the black A") are kept as they are, and no guess may add or
-        drop the wake phrase."""
+        """The recogniser's best words, unless they make no whole command the table allows
+        (:meth:`_fit`) and one of its next best guesses does (N-best rescoring by the
+        understanding): then the first such guess, in the recogniser's order, with half the
+        confidence, so the dialogue is likelier to confirm it.  During a pause, words that may
+        go on ("put the black A") are kept as they are, and no guess may add or drop the wake
+        phrase."""
         heard, rest = strip_phrase(self.wake.phrase, t.text)
-        if not rest or self.end.is_complete(rest) or (pausing and self.end.may_continue(rest)):
+        if not rest or self._fit(rest) or (pausing and self.end.may_continue(rest)):
             return t.text, t.confidence
         for text in t.alternatives:
             h, alt = strip_phrase(self.wake.phrase, text)
-            if h == heard and alt and self.end.is_complete(alt):
+            if h == heard and alt and self._fit(alt):
                 return text, t.confidence / 2
         return t.text, t.confidence
+
+    def _fit(self, text: str) -> bool:
+        """Whether ``text`` is a whole command whose cubes the table has (:mod:`.nlu.refuse`)."""
+        if not self.end.is_complete(text):
+            return False
+        u = self.nlu(text)
+        return not (u.entities and self.refusals is not None and self.refusals.why(text, u.entities))
 
     def _end(self, t: float) -> None:
         self.in_segment = False
