@@ -1,9 +1,9 @@
-# Fitted by benchmarks/speech_calibrate.py on 540 dev commands of the speech
-# benchmark run at git 09c8193 (2026-12-25); refit after a change to
+# Fitted by benchmarks/speech_calibrate.py on 595 dev commands of the speech
+# benchmark run at git 59d0ec5 (2026-12-25); refit after a change to
 # the recogniser or the understanding (plugins/speech/nlu/confidence.py).
 weights:
-  understanding: 0.1870
-  recogniser: 4.5055
-  templates: 0.4029
-  words: -2.5361
-  bias: -2.8910
+  understanding: 0.2197
+  recogniser: 3.8842
+  templates: 0.4761
+  words: -1.9848
+  bias: -3.3645
