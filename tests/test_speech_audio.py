@@ -441,3 +441,79 @@ def test_the_intents_heard_without_the_wake_word_are_the_workstations_choice(nlu
     assert run(nlu, np.concatenate([silence(0.3), speak("stop")]), wake={"without": []}) == []
     with pytest.raises(SpeechError, match=r"config.wake.without\[0\]: unknown intent 'stopp'"):
         run(nlu, silence(0.5), wake={"without": ["stopp"]})
+
+
+class Scripted:
+    """A recogniser for made-up frames: after ``n`` frames of audio, the pre-roll's with them,
+    it has heard ``said[n]`` (the latest such), as the pocketsphinx one would after decoding them."""
+
+    adapts, peeks = False, True
+
+    def __init__(self, said: dict[int, Transcript]) -> None:
+        self.said, self.fed = said, 0
+
+    def start(self) -> None:
+        self.fed = 0
+
+    def feed(self, samples) -> None:
+        self.fed += 1
+
+    def heard(self) -> Transcript:
+        return self.said[max(n for n in self.said if n <= self.fed)]
+
+    def partial(self) -> str:
+        return self.heard().text
+
+    peek = finish = heard
+
+    def use_voice(self, voice, reload=False) -> None:
+        pass
+
+
+def paced(nlu, voice: list[int], said: dict[int, Transcript]) -> tuple[list, list[float]]:
+    """Frames voiced (1) or not (0) as ``voice`` says, then a second of silence, through the
+    pipeline with :class:`Marks` for its VAD and ``said`` for its recogniser; what it
+    published, and when each stretch of voice ended (simulated clock)."""
+    got: list = []
+    clock = {"t": 0.0}
+    pipe = assemble(merged({"wake": {"required": False}, "vad": {"above_floor": 0},
+                            "stt": {"denoise": 0}}), nlu, LETTERS, MicGate(),
+                    lambda topic, m: got.append((topic, m, clock["t"])))
+    pipe.ep.vad, pipe.stt = Marks(), Scripted(said)
+    marks = [0] * 10 + voice + [0] * round(1.0 / FRAME_S)
+    ends = [(k + 1) * FRAME_S for k in range(len(marks) - 1) if marks[k] and not marks[k + 1]]
+    for k, v in enumerate(marks):
+        samples = np.zeros(480, np.int16)
+        samples[1] = v
+        clock["t"] = (k + 1) * FRAME_S
+        pipe.process([Frame(k * FRAME_S, samples)])
+        pipe.tick(clock["t"])
+    return got, ends
+
+
+def test_a_whole_command_ends_within_a_short_pause(nlu):
+    got, (end,) = paced(nlu, [1] * 40, {0: Transcript("give me the black C", 0.9)})
+    (name, at), = [(m.name, t) for topic, m, t in got if topic == "intent"]
+    c = merged({})["vad"]
+    assert name == "pick_give" and at - end <= c["pause_max"] + FRAME_S + 1e-9 < c["silence"]
+
+
+def test_a_command_with_a_pause_mid_way_is_not_cut(nlu):
+    """"put the black A", a pause longer than the doubt's, "on the white B": one command."""
+    pause = round(0.4 / FRAME_S)
+    got, _ = paced(nlu, [1] * 30 + [0] * pause + [1] * 25,
+                   {0: Transcript("put the black A", 0.9),
+                    50: Transcript("put the black A on the white B", 0.9)})
+    assert [m.name for t, m, _ in got if t == "intent"] == ["pick_place"]
+    assert finals(got) == ["put the black A on the white B"]
+
+
+def test_words_whose_next_best_guess_is_whole_end_after_the_doubt_not_the_silence(nlu):
+    """The best words may go on ("... move the black R" lacks where to), but a next best
+    guess is a whole command: it ends after ``doubt``, longer than a pause between words."""
+    heard = Transcript("i would love the move the black R", 0.8, ("i would love to move the black R",))
+    got, (end,) = paced(nlu, [1] * 40, {0: heard})
+    (intent, at), = [(m, t) for topic, m, t in got if topic == "intent"]
+    c = merged({})["vad"]
+    assert intent.text == "i would love to move the black R"
+    assert c["pause_max"] < at - end <= c["doubt"] + FRAME_S + 1e-9 < c["silence"]

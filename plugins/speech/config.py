@@ -13,7 +13,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "wake": {"phrase": "hey rosa", "detector": "grammar", "threshold": 1e-30, "required": True,
              "listen": 6.0, "without": ["stop"]},
     "vad": {"engine": "silero", "aggressiveness": 2, "threshold": 0.5, "onset": 0.09,
-            "pre_roll": 0.3, "hangover": 0.09, "silence": 0.5, "quick_silence": 0.09,
+            "pre_roll": 0.3, "hangover": 0.09, "silence": 0.5, "quick_silence": 0.09, "doubt": 0.25,
             "go_on": 0.5, "go_on_max": 0.21, "pause": 0.33, "pause_max": 0.12, "max_length": 10.0,
             "min_voiced": 0.12, "complete_confidence": 0.7, "above_floor": 12.0, "floor_over": 6.0,
             "floor_hold": 0.2, "babble_share": 0.9},
@@ -77,6 +77,10 @@ SCHEMA: dict[str, Any] = {
             "babble_share": {"type": "number", "minimum": 0, "maximum": 1,
                              "description": "share of those seconds the VAD must hear as speech "
                                             "for the voice to have to stand out of the room"},
+            "doubt": {"type": "number", "minimum": 0,
+                      "description": "pause that ends words likely but not surely a whole command "
+                                     "(the understanding unsure, or a next best guess whole); at "
+                                     "least quick_silence, less than the silence"},
             "complete_confidence": {"type": "number", "minimum": 0, "maximum": 1,
                                     "description": "the understanding's least probability for "
                                                    "words to end a command early"},
@@ -143,7 +147,8 @@ def merged(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
 def check(c: dict[str, dict[str, Any]]) -> None:
     """What the schema cannot say of the merged config ``c``; a SpeechError names the key."""
     vad = c["vad"]
-    for key, least in (("go_on_max", "hangover"), ("pause_max", "quick_silence")):
+    for key, least in (("go_on_max", "hangover"), ("pause_max", "quick_silence"),
+                       ("doubt", "quick_silence")):
         if not vad[least] <= vad[key] < vad["silence"]:
             raise SpeechError(f"config.vad.{key} is {vad[key]} s; it must be at least the "
                               f"{least.replace('_', ' ')} ({vad[least]} s) and less than the "

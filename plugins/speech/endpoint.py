@@ -13,7 +13,13 @@ heard so far are a whole command and how long the pause must be to end it:
   never comes before "and" in the domain;
 - an answer (no cube operation) whose last word ends none of its sentences is not taken as
   whole: the understanding tolerates misheard words, so "good up" passes for a greeting, but
-  it was "pick up the cube ...", cut at its first pause.
+  it was "pick up the cube ...", cut at its first pause;
+- words that are likely whole but not surely -- they name a known intent and end as its
+  commands can, but the understanding is unsure or an answer ends as none of its sentences
+  do, or the recogniser's best words may go on while one of its next best guesses is a whole
+  command the table allows -- end after ``doubt``: longer than a pause between two words, so
+  a command that goes on is not cut, shorter than the ``silence`` that words which look like
+  the start of a longer command ("put the", "place it on") wait.
 
 Which words end which commands, and which come before "and", are read from the domain file's
 templates, never listed here.  The settings are the ``vad`` section of the plugin config; their
@@ -38,6 +44,7 @@ class Pauses:
     pause_max: float
     hangover: float
     quick_silence: float
+    doubt: float                    # the pause that ends words likely, not surely, whole
     complete_confidence: float      # the understanding's least probability for a whole command
 
     @classmethod
@@ -77,6 +84,12 @@ class CommandEnd:
         word can come before "and"."""
         sides = self._sides(self.nlu(text).name)
         return last_word(text) in self.joins and sides.get("destination") == "gripper"
+
+    def looks_whole(self, text: str) -> bool:
+        """Whether words that are no whole command still look like one rather than the start
+        of a longer one: they name a known intent and do not look like its start
+        (:meth:`may_continue`), so they end after ``doubt``, not the long silence."""
+        return self.nlu(text).name != UNKNOWN and not self.may_continue(text)
 
     def may_continue(self, text: str) -> bool:
         """Whether the words look like the start of a longer command: they end in a word no
