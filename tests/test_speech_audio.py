@@ -499,21 +499,22 @@ def test_a_whole_command_ends_within_a_short_pause(nlu):
 
 
 def test_a_command_with_a_pause_mid_way_is_not_cut(nlu):
-    """"put the black A", a pause longer than the doubt's, "on the white B": one command."""
+    """"put the black A", a pause longer than the doubt's, "on the white B": one command,
+    though a next best guess at the pause ("put to the black A") is a whole one."""
     pause = round(0.4 / FRAME_S)
     got, _ = paced(nlu, [1] * 30 + [0] * pause + [1] * 25,
-                   {0: Transcript("put the black A", 0.9),
+                   {0: Transcript("put the black A", 0.9, ("put to the black A",)),
                     50: Transcript("put the black A on the white B", 0.9)})
     assert [m.name for t, m, _ in got if t == "intent"] == ["pick_place"]
     assert finals(got) == ["put the black A on the white B"]
 
 
-def test_words_whose_next_best_guess_is_whole_end_after_the_doubt_not_the_silence(nlu):
-    """The best words may go on ("... move the black R" lacks where to), but a next best
-    guess is a whole command: it ends after ``doubt``, longer than a pause between words."""
-    heard = Transcript("i would love the move the black R", 0.8, ("i would love to move the black R",))
-    got, (end,) = paced(nlu, [1] * 40, {0: heard})
+def test_an_answer_that_ends_as_none_of_its_sentences_ends_after_the_doubt(nlu):
+    """"no that is not what i said" is "no" to the understanding, but no "no" of the domain
+    ends in "said": likely whole, not surely, so it ends after ``doubt``, longer than a
+    pause between two words and sooner than the silence of "put the"."""
+    got, (end,) = paced(nlu, [1] * 40, {0: Transcript("no that is not what i said", 0.9)})
     (intent, at), = [(m, t) for topic, m, t in got if topic == "intent"]
     c = merged({})["vad"]
-    assert intent.text == "i would love to move the black R"
+    assert intent.name == "no"
     assert c["pause_max"] < at - end <= c["doubt"] + FRAME_S + 1e-9 < c["silence"]

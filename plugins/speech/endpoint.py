@@ -14,12 +14,13 @@ heard so far are a whole command and how long the pause must be to end it:
 - an answer (no cube operation) whose last word ends none of its sentences is not taken as
   whole: the understanding tolerates misheard words, so "good up" passes for a greeting, but
   it was "pick up the cube ...", cut at its first pause;
-- words that are likely whole but not surely -- they name a known intent and end as its
-  commands can, but the understanding is unsure or an answer ends as none of its sentences
-  do, or the recogniser's best words may go on while one of its next best guesses is a whole
-  command the table allows -- end after ``doubt``: longer than a pause between two words, so
+- words that are likely whole but not surely -- they name a known intent and do not look
+  like the start of a longer command, but the understanding is unsure or an answer ends as
+  none of its sentences do -- end after ``doubt``: longer than a pause between two words, so
   a command that goes on is not cut, shorter than the ``silence`` that words which look like
-  the start of a longer command ("put the", "place it on") wait.
+  the start of a longer command ("put the", "place it on") wait.  Words that look like such a
+  start wait the silence even when one of the recogniser's next best guesses is a whole
+  command: "put the black A" nearly always has one ("put to the black A"), and it goes on.
 
 Which words end which commands, and which come before "and", are read from the domain file's
 templates, never listed here.  The settings are the ``vad`` section of the plugin config; their

@@ -195,8 +195,7 @@ class SpeechPipeline:
         if not self.stt.peeks:            # a decode per pause costs more than the long silence
             return
         self.checked = True
-        peeked = self.stt.peek()
-        text, _ = self._best(peeked, pausing=True)
+        text, _ = self._best(self.stt.peek(), pausing=True)
         heard, rest = strip_phrase(self.wake.phrase, text)
         if not self.listening and not heard:
             self.ep.complete = True       # not for us: end it soon
@@ -206,7 +205,7 @@ class SpeechPipeline:
             wait: float | None = None     # None: the endpointer's long silence
             if self.end.is_complete(rest) and self.end.ends_as_said(rest):
                 wait = self.end.wait(rest, self.per_word(len(text.split())))
-            elif self.end.looks_whole(rest) or self._guess(peeked) is not None:
+            elif self.end.looks_whole(rest):
                 wait = self.end.p.doubt   # likely whole (:mod:`.endpoint`)
             complete = wait is not None and quiet >= wait - EPS
             self.go_on_wait = None if complete else wait
@@ -226,18 +225,11 @@ class SpeechPipeline:
         heard, rest = strip_phrase(self.wake.phrase, t.text)
         if not rest or self._fit(rest) or (pausing and self.end.may_continue(rest)):
             return t.text, t.confidence
-        guess = self._guess(t)
-        return (t.text, t.confidence) if guess is None else (guess, t.confidence / 2)
-
-    def _guess(self, t: Transcript) -> str | None:
-        """The first of the recogniser's next best guesses that makes a whole command the
-        table allows (:meth:`_fit`), with the wake phrase as in its best words."""
-        heard, _ = strip_phrase(self.wake.phrase, t.text)
         for text in t.alternatives:
             h, alt = strip_phrase(self.wake.phrase, text)
             if h == heard and alt and self._fit(alt):
-                return text
-        return None
+                return text, t.confidence / 2
+        return t.text, t.confidence
 
     def _fit(self, text: str) -> bool:
         """Whether ``text`` is a whole command, ending as said, whose cubes the table has
