@@ -49,9 +49,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from harness import command, machine, progress, revision, write_results  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
-from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
 from rosa.plugins.speech.tts import MicGate  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
 from speech_run import (  # noqa: E402
     ENROL,
     confirm_below,

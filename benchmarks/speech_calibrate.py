@@ -1,10 +1,10 @@
-"""Fit the speech plugin's confidence (``plugins/speech/nlu/confidence.yaml``) on the dev
+"""Fit the speech plugin's confidence (``plugins/speech/understanding/confidence.yaml``) on the dev
 split of the last speech benchmark run, and say how it does on test.
 
     python benchmarks/speech_calibrate.py [--cache DIR] [--write]
 
 It reads the per-command results that ``benchmarks/speech.py`` keeps in its cache folder
-(``results.json``), recomputes the features of :mod:`rosa.plugins.speech.nlu.confidence`
+(``results.json``), recomputes the features of :mod:`rosa.plugins.speech.understanding.confidence`
 from what was heard, and fits a logistic regression of "intent and every entity right" on
 the dev commands (every noise level).  Then it moves the bias down until, on dev, at most
 ``--target`` of the commands would be wrong and at or above WS1's ``confirm_below``.  Test is
@@ -24,9 +24,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from harness import revision  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
-from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
-from rosa.plugins.speech.nlu.confidence import FEATURES, features  # noqa: E402
-from rosa.plugins.speech.nlu.features import shape, tokens  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.understanding.confidence import FEATURES, features  # noqa: E402
+from rosa.plugins.speech.understanding.features import shape, tokens  # noqa: E402
 from speech_run import confirm_below, wrong  # noqa: E402
 
 WEIGHTS = Path(__file__).resolve().parent.parent / "plugins" / "speech" / "nlu" / "confidence.yaml"
@@ -80,7 +80,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cache", default=str(Path("/tmp") / "rosa-speech-bench"))
     ap.add_argument("--target", type=float, default=0.01,
                     help="most dev commands wrong and at or above the threshold (default 1 %%)")
-    ap.add_argument("--write", action="store_true", help="write plugins/speech/nlu/confidence.yaml")
+    ap.add_argument("--write", action="store_true", help="write plugins/speech/understanding/confidence.yaml")
     args = ap.parse_args(argv)
     results = json.loads((Path(args.cache) / "results.json").read_text(encoding="utf-8"))
     domain = load_domain()
@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
         run = results.get("revision", revision())
         lines = [f"# Fitted by benchmarks/speech_calibrate.py on {len(dev[1])} dev commands of the speech",
                  f"# benchmark run at git {run} ({time.strftime('%Y-%m-%d')}); refit after a change to",
-                 "# the recogniser or the understanding (plugins/speech/nlu/confidence.py).",
+                 "# the recogniser or the understanding (plugins/speech/understanding/confidence.py).",
                  "weights:"] + [f"  {k}: {v:.4f}" for k, v in zip(FEATURES, w)]
         WEIGHTS.write_text("\n".join(lines) + "\n", encoding="utf-8")
         print(f"wrote {WEIGHTS}")

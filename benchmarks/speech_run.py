@@ -13,17 +13,17 @@ from typing import Any
 
 import numpy as np
 import yaml
-from rosa.plugins.speech.adapt import Enrolment, Learner, prompts
-from rosa.plugins.speech.audio import FRAME_S, frames_of
+from rosa.plugins.speech.adaptation.adapt import Enrolment, Learner, prompts
 from rosa.plugins.speech.config import merged
-from rosa.plugins.speech.denoise import suppress
 from rosa.plugins.speech.domain import load_domain
-from rosa.plugins.speech.nlu import train as nlu_train
-from rosa.plugins.speech.nlu.features import tokens
+from rosa.plugins.speech.listening.audio import FRAME_S, frames_of
+from rosa.plugins.speech.listening.denoise import suppress
 from rosa.plugins.speech.pipeline import assemble
+from rosa.plugins.speech.recognition.vocab import build
 from rosa.plugins.speech.testaudio import silence, speech_end
 from rosa.plugins.speech.tts import MicGate
-from rosa.plugins.speech.vocab import build
+from rosa.plugins.speech.understanding import train as nlu_train
+from rosa.plugins.speech.understanding.features import tokens
 from speech_sets import RATES, TABLE, audio, degrade
 
 ROOT = Path(__file__).resolve().parent.parent

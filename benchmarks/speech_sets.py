@@ -39,7 +39,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rosa.plugins.speech.audio import RATE, read_wav, resample
+from rosa.plugins.speech.listening.audio import RATE, read_wav, resample
 from rosa.plugins.speech.testaudio import speak
 
 HERE = Path(__file__).resolve().parent

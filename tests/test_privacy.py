@@ -76,10 +76,10 @@ def users(*argv: str) -> int:
 
 @needs_speech
 def test_everything_kept_about_people_is_owner_only_whatever_the_umask(home: Path, umask: int):
-    from rosa.plugins.speech.adapt import AcousticModel, Enrolment, Voice
+    from rosa.plugins.speech.adaptation.adapt import AcousticModel, Enrolment, Voice
+    from rosa.plugins.speech.adaptation.voices import default_folder, sentences_file, voice_file
     from rosa.plugins.speech.domain import LETTERS, load_domain
-    from rosa.plugins.speech.vocab import build
-    from rosa.plugins.speech.voices import default_folder, sentences_file, voice_file
+    from rosa.plugins.speech.recognition.vocab import build
     from rosa.plugins.users.store import default_path
 
     with UserStore(default_path()) as store:          # makes ~/.local/share/rosa on demand

@@ -14,13 +14,13 @@ skip_without_speech()
 
 from helpers import REPO, engine_for, step, write  # noqa: E402
 from rosa.engine.cli import main  # noqa: E402
-from rosa.plugins.speech.adapt import SHAPE, AcousticModel, Enrolment, Voice, prompts  # noqa: E402
+from rosa.plugins.speech.adaptation.adapt import SHAPE, AcousticModel, Enrolment, Voice, prompts  # noqa: E402
+from rosa.plugins.speech.adaptation.voices import sentences_file, variances_file, voice_file, weights_file  # noqa: E402
 from rosa.plugins.speech.domain import LETTERS, load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
-from rosa.plugins.speech.stt import PocketsphinxRecognizer  # noqa: E402
+from rosa.plugins.speech.recognition.stt import PocketsphinxRecognizer  # noqa: E402
+from rosa.plugins.speech.recognition.vocab import build  # noqa: E402
 from rosa.plugins.speech.testaudio import silence, speak, write_wav  # noqa: E402
-from rosa.plugins.speech.vocab import build  # noqa: E402
-from rosa.plugins.speech.voices import sentences_file, variances_file, voice_file, weights_file  # noqa: E402
 
 VOICE = "en-029"          # the espeak-ng voice the bundled model hears worst
 HELD_OUT = ["put the black A on the white B", "give me the white O",

@@ -11,18 +11,18 @@ from helpers import skip_without_speech
 skip_without_speech()
 
 from rosa.engine.messages import Say  # noqa: E402
-from rosa.plugins.speech.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
-from rosa.plugins.speech.denoise import Denoiser  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
-from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.listening.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
+from rosa.plugins.speech.listening.denoise import Denoiser  # noqa: E402
+from rosa.plugins.speech.listening.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
-from rosa.plugins.speech.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
+from rosa.plugins.speech.recognition.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
+from rosa.plugins.speech.recognition.vocab import build  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end, write_wav  # noqa: E402
 from rosa.plugins.speech.tts import MicGate, Speaker  # noqa: E402
-from rosa.plugins.speech.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
-from rosa.plugins.speech.vocab import build  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
 
 LETTERS = sorted(set("ABCRSTEMOPU"))
 

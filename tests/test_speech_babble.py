@@ -9,14 +9,14 @@ from helpers import skip_without_speech
 
 skip_without_speech()
 
-from rosa.plugins.speech.audio import FRAME_S, Frame, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
-from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.listening.audio import FRAME_S, Frame, frames_of  # noqa: E402
+from rosa.plugins.speech.listening.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
 from rosa.plugins.speech.testaudio import babble, mix, silence, speak, speech_end  # noqa: E402
 from rosa.plugins.speech.tts import MicGate  # noqa: E402
-from rosa.plugins.speech.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
 
 LETTERS = sorted(set("ABCRSTEMOPU"))
 LEAD = 8.5           # seconds of the room before the command: it is learnt (6 s) first

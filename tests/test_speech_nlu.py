@@ -11,7 +11,7 @@ import pytest
 from rosa.engine.errors import ConfigError
 from rosa.plugins.speech.domain import LETTERS, load_domain
 from rosa.plugins.speech.errors import SpeechError
-from rosa.plugins.speech.nlu import train as nlu_train
+from rosa.plugins.speech.understanding import train as nlu_train
 
 FIXTURES = Path(__file__).parent / "fixtures" / "speech"
 GRIPPER, USER = [0.0, 0.0, -1.0], [0.0, 0.0, 99.0]
@@ -284,7 +284,7 @@ def test_the_nlu_gives_the_same_answer_when_asked_again(nlu):
 def test_token_features_come_in_one_order_whatever_the_hash_seed():
     """Training sums features in this order; a set's order changes with PYTHONHASHSEED, and
     with it the trained tag model, so `rosa-engine speech train` would not be reproducible."""
-    from rosa.plugins.speech.nlu.features import token_features
+    from rosa.plugins.speech.understanding.features import token_features
     last = token_features("put the white box on the black cube".split())[-1]
     after = [f for f in last if f.startswith("after=")]
     assert after == sorted(after) and len(after) == len(set(after)) == 6
@@ -301,7 +301,7 @@ def test_a_spot_on_a_side_the_operation_cannot_point_at_is_dropped(nlu):
 def test_a_command_heard_clearly_runs_and_one_barely_heard_is_asked_about():
     """WS1 asks "Did you mean ...?" below 0.6: the confidence is the chance the command is
     right, so words the recogniser was unsure of fall below it, however well they parse."""
-    from rosa.plugins.speech.nlu.confidence import Confidence
+    from rosa.plugins.speech.understanding.confidence import Confidence
     sure = Confidence.load()
     assert sure(0.99, 0.95, True, 6) >= 0.6
     assert sure(0.99, 0.3, True, 6) < 0.6
@@ -309,7 +309,7 @@ def test_a_command_heard_clearly_runs_and_one_barely_heard_is_asked_about():
 
 
 def test_a_cube_command_naming_a_thing_that_is_no_cube_is_refused(domain, nlu):
-    from rosa.plugins.speech.nlu.refuse import Refusals
+    from rosa.plugins.speech.understanding.refuse import Refusals
     refuse = Refusals.of(domain, list("ABC"))
     for text, why in (("hand me the scissors", "'scissors' is not a cube"),
                       ("give me the black Q", "no cube on the table carries the letter Q"),

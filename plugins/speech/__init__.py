@@ -1,7 +1,16 @@
 """The speech module of RoSA (paper 5.7) as a plugin: wake word, VAD, STT, NLU and TTS, offline.
 
-Small modules, one per stage: :mod:`.audio` (microphone and WAV in), :mod:`.vad`, :mod:`.wake`,
-:mod:`.stt`, :mod:`.nlu`, :mod:`.tts`, joined by :mod:`.pipeline` and offered to a workstation
-by :mod:`.plugin`.  One domain file (:mod:`.domain`) generates the recogniser's vocabulary
-(:mod:`.vocab`) and the NLU's training sentences.
+One subpackage per stage, so that each can be read, tested and swapped on its own:
+
+- :mod:`.listening`: the audio front end -- microphone and WAV in, noise suppression, voice
+  activity, and when a command is over;
+- :mod:`.recognition`: words from audio -- pocketsphinx or Whisper, the vocabulary generated
+  from the domain file, the wake word;
+- :mod:`.adaptation`: the recogniser fitted to one person's voice, and where it is kept;
+- :mod:`.understanding`: intents and CubeAction entities from the words, and how sure they are.
+
+The domain file (:mod:`.domain`) feeds all of them: the recogniser's vocabulary, the
+enrolment's prompts and the understanding's training sentences.  :mod:`.pipeline` joins the
+stages, :mod:`.plugin` offers them to a workstation, :mod:`.tts` speaks, and
+:mod:`.testaudio` synthesises test speech for the tests and the benchmark.
 """

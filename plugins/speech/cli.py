@@ -69,7 +69,7 @@ def main(argv: list[str]) -> int:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from .nlu.train import train
+    from .understanding.train import train
     domain = load_domain(args.domain)
     out = train(domain, sentences_file=Path(args.sentences) if args.sentences else None)
     print(f"trained {out} ({out.stat().st_size // 1024} KiB)")
@@ -77,8 +77,8 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from .nlu.train import load, model_file, sentence_count
-    from .vocab import build
+    from .recognition.vocab import build
+    from .understanding.train import load, model_file, sentence_count
     domain = load_domain(args.domain)
     voc = build(domain, LETTERS, args.wake, where=args.domain)
     load(domain)                      # says how to train it if it is missing or stale
@@ -89,18 +89,18 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _understand(args: argparse.Namespace) -> int:
-    from .nlu.train import load
+    from .understanding.train import load
     u = load(load_domain())(args.text)
     print(json.dumps({"name": u.name, "confidence": u.confidence, "entities": u.entities}))
     return 0
 
 
 def _transcribe(args: argparse.Namespace) -> int:
-    from .audio import FRAME_S, frames_of, read_wav
     from .config import merged
-    from .nlu.train import load
+    from .listening.audio import FRAME_S, frames_of, read_wav
     from .pipeline import assemble
     from .tts import MicGate
+    from .understanding.train import load
     c = merged({"wake": {"required": not args.no_wake}})
     samples = read_wav(args.wav)
     import numpy as np
@@ -111,8 +111,8 @@ def _transcribe(args: argparse.Namespace) -> int:
 
     pipe = assemble(c, load(load_domain()), LETTERS, MicGate(), show)
     if args.user is not None:
+        from .adaptation.voices import voice_file
         from .errors import SpeechError
-        from .voices import voice_file
         path = voice_file(_voices(args), args.user)
         if not path.is_file():
             raise SpeechError(f"user {args.user} has no voice adaptation at {path}: "
@@ -137,20 +137,20 @@ def _say(args: argparse.Namespace) -> int:
 
 
 def _prompts(args: argparse.Namespace) -> int:
-    from .adapt import prompts
+    from .adaptation.adapt import prompts
     for line in prompts(load_domain(), args.n, args.seed):
         print(line)
     return 0
 
 
 def _enrol(args: argparse.Namespace) -> int:
-    from .adapt import Enrolment
-    from .audio import read_wav
+    from .adaptation.adapt import Enrolment
+    from .adaptation.voices import learn, learn_on
     from .config import DEFAULTS
-    from .denoise import suppress
     from .errors import SpeechError
-    from .vocab import build
-    from .voices import learn, learn_on
+    from .listening.audio import read_wav
+    from .listening.denoise import suppress
+    from .recognition.vocab import build
     folder = Path(args.folder)
     wavs = sorted(folder.glob("*.wav")) if folder.is_dir() else []
     if not wavs:
@@ -181,5 +181,5 @@ def _enrol(args: argparse.Namespace) -> int:
 
 def _voices(args: argparse.Namespace) -> Path:
     """The folder of voices given with ``--voices``, else the one the plugin uses by default."""
-    from .voices import default_folder
+    from .adaptation.voices import default_folder
     return Path(args.voices) if args.voices else default_folder()

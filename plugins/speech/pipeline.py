@@ -4,7 +4,7 @@ It is asleep until a segment starts with the wake phrase, then listens for ``lis
 (or until a command has been heard); with ``wake_required: false`` it always listens.  While a
 segment is open it publishes the partial transcript every ``partial_every`` seconds
 (``Utterance(final=False)``) so the screen can show the words (5.7.3).  When the voice pauses
-it decodes what it has heard in full and asks the end-of-command policy (:mod:`.endpoint`)
+it decodes what it has heard in full and asks the end-of-command policy (:mod:`.listening.endpoint`)
 whether that is a whole command and how long a pause ends it.  After a command that was not
 understood the microphone stays open.  The intents of ``wake.without`` (a stop) are heard
 while asleep too, from anyone: safety beats the wake word.
@@ -19,20 +19,20 @@ from typing import Any
 import numpy as np
 from rosa.engine.messages import Intent, Utterance
 
-from .audio import FRAME, FRAME_S, Frame
 from .config import check
-from .denoise import Denoiser
 from .domain import LETTERS
-from .endpoint import CommandEnd, Pauses
 from .errors import SpeechError
-from .nlu.confidence import Confidence
-from .nlu.features import tokens
-from .nlu.refuse import Refusals
-from .nlu.understand import UNKNOWN, Understanding, Understood
-from .stt import Recognizer, Transcript
+from .listening.audio import FRAME, FRAME_S, Frame
+from .listening.denoise import Denoiser
+from .listening.endpoint import CommandEnd, Pauses
+from .listening.vad import EPS, Endpointer
+from .recognition.stt import Recognizer, Transcript
+from .recognition.wake import WakeDetector, strip_phrase
 from .tts import MicGate
-from .vad import EPS, Endpointer
-from .wake import WakeDetector, strip_phrase
+from .understanding.confidence import Confidence
+from .understanding.features import tokens
+from .understanding.refuse import Refusals
+from .understanding.understand import UNKNOWN, Understanding, Understood
 
 Publish = Callable[[str, Any], None]
 _SILENCE = np.zeros(FRAME, np.int16)
@@ -230,7 +230,7 @@ class SpeechPipeline:
         return t.text, t.confidence
 
     def _fit(self, text: str) -> bool:
-        """Whether ``text`` is a whole command whose cubes the table has (:mod:`.nlu.refuse`)."""
+        """Whether ``text`` is a whole command whose cubes the table has (:mod:`.understanding.refuse`)."""
         if not self.end.is_complete(text):
             return False
         u = self.nlu(text)
@@ -279,9 +279,9 @@ class SpeechPipeline:
 
     def understood(self, text: str, confidence: float, t: float) -> Intent:
         """Publish the Intent of ``text``, heard with the recogniser's ``confidence``: a cube
-        command that names no cube on the table is refused (:mod:`.nlu.refuse`) as unknown,
+        command that names no cube on the table is refused (:mod:`.understanding.refuse`) as unknown,
         and the confidence is the calibrated chance that intent and entities are right
-        (:mod:`.nlu.confidence`)."""
+        (:mod:`.understanding.confidence`)."""
         u = self.nlu(text)
         if u.name != UNKNOWN and u.entities and self.refusals is not None:
             why = self.refusals.why(text, u.entities)
@@ -298,10 +298,10 @@ class SpeechPipeline:
 def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: list[str],
              gate: MicGate, publish: Publish, cache: Any = None) -> SpeechPipeline:
     """The pipeline the merged config ``c`` (see :mod:`.config`) describes."""
-    from .stt import PocketsphinxRecognizer
-    from .vad import EndpointerConfig, make_vad
-    from .vocab import build
-    from .wake import make_wake
+    from .listening.vad import EndpointerConfig, make_vad
+    from .recognition.stt import PocketsphinxRecognizer
+    from .recognition.vocab import build
+    from .recognition.wake import make_wake
 
     check(c)
     wake, vad, stt = c["wake"], c["vad"], c["stt"]
@@ -317,7 +317,7 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
                                "floor_hold", "babble_share")}))
     recognizer: Recognizer
     if stt["engine"] == "whisper":
-        from .whisper import DomainWords, WhisperRecognizer, load_model
+        from .recognition.whisper import DomainWords, WhisperRecognizer, load_model
         recognizer = WhisperRecognizer(load_model(stt["model_dir"], stt["threads"]),
                                        DomainWords.load(understand.domain), letters, stt["beam"])
     else:

@@ -11,7 +11,7 @@ Config (every key optional; defaults in :mod:`.config`)::
           wake: {phrase: hey rosa, detector: grammar, listen: 6}
           vad: {engine: silero, hangover: 0.09, silence: 0.5, max_length: 10}
           stt: {model: domain}          # pocketsphinx's LM: domain | grammar | general
-          # stt: {engine: whisper, model_dir: models/whisper-tiny.en}   # optional, see whisper.py
+          # stt: {engine: whisper, model_dir: models/whisper-tiny.en}   # optional, see recognition/whisper.py
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
           voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)
           adapt: {online: true, every: 10, min_confidence: 0.8}
@@ -26,9 +26,9 @@ speaks every ``say``.  Scenarios inject audio on ``audio_file`` (AudioFile) and 
 without the wake word (after a question), ``speech_sleep`` closes it.  The blackboard key
 ``speech_state`` is asleep, listening or speaking.  An Intent's confidence is the chance
 that its intent and entities are right, from the understanding's probability and the
-recogniser's word posteriors (:mod:`.nlu.confidence`); a command that names no cube on the
-table (a letter no cube carries, by ``letters: auto``; a digit; a thing that is not a cube)
-is published as ``unknown``, its reason logged (:mod:`.nlu.refuse`).
+recogniser's word posteriors (:mod:`.understanding.confidence`); a command that names no cube
+on the table (a letter no cube carries, by ``letters: auto``; a digit; a thing that is not a
+cube) is published as ``unknown``, its reason logged (:mod:`.understanding.refuse`).
 
 Voice enrolment (WS2): ``speech_read: {text, user_id}`` listens for a sentence read aloud
 by that user and publishes ``voice_reading``; ``speech_adapt: {user_id}`` learns the user's
@@ -37,8 +37,8 @@ condition ``voice_prompt(i)`` gives the ``i``-th sentence to read.
 
 The plugin follows the blackboard key ``user_profile`` (the users plugin fills it at sign-in):
 while a person is signed in whose voice adaptation is in ``voices`` (``rosa-engine speech
-enrol``, WS2's registration, :mod:`.adapt`), their speech is recognised with it.  With
-``adapt: {online: true}`` (the default) their voice is also learnt further from the commands
+enrol``, WS2's registration, :mod:`.adaptation.adapt`), their speech is recognised with it.
+With ``adapt: {online: true}`` (the default) their voice is also learnt further from the commands
 understood with at least ``min_confidence``, anew every ``every`` commands, off the loop.
 
 Voices are personal data: ``voices`` and its files are owner-only (a folder found readable by
@@ -59,16 +59,16 @@ from rosa.engine.contracts import IntentSpec
 from rosa.engine.errors import ConfigError
 from rosa.engine.messages import Say, Utterance
 
-from .audio import Microphone, WavPlayer, read_wav
+from .adaptation.voices import default_folder, learn, learn_on, protect, user_files, voice_file
 from .config import SCHEMA, check, merged
 from .domain import DEFAULT_DOMAIN, LETTERS, load_domain
 from .errors import SpeechError
+from .listening.audio import Microphone, WavPlayer, read_wav
 from .messages import AudioFile, SpeechText, VoiceAdapted, VoiceReading
-from .nlu import train as nlu_train
 from .pipeline import SpeechPipeline, assemble
+from .recognition.whisper import WhisperMissing
 from .tts import MicGate, Speaker
-from .voices import default_folder, learn, learn_on, protect, user_files, voice_file
-from .whisper import WhisperMissing
+from .understanding import train as nlu_train
 
 
 class SpeechPlugin:
@@ -325,7 +325,7 @@ class SpeechPlugin:
         if path is not None and not path.is_file():
             path = None
         if path is not None:
-            from .adapt import Voice
+            from .adaptation.adapt import Voice
             try:
                 Voice.read(path)
             except SpeechError as exc:
@@ -346,7 +346,7 @@ class SpeechPlugin:
         if self.user is None:
             return
         if self.learning is None:
-            from .adapt import Enrolment, Learner
+            from .adaptation.adapt import Enrolment, Learner
             a = self.c["adapt"]
             commands = Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"])
             self.learning = (self.user, Learner(commands, a["every"], a["min_confidence"]))
@@ -365,7 +365,7 @@ class SpeechPlugin:
     def _learn_online(self, user_id: int, learner: Any) -> None:
         """Learn the voice anew from what it was learnt from so far (read now, since another
         workstation or ``speech enrol`` may have added to it) and the commands since."""
-        from .adapt import Enrolment
+        from .adaptation.adapt import Enrolment
         try:
             new = list(learner.enrolment.sentences)
             everything = Enrolment(self.pipeline.vocab, learner.enrolment.model)
@@ -406,7 +406,7 @@ class SpeechPlugin:
     def _prompt(self, i: Any) -> str:
         """The ``i``-th sentence for a person to read aloud (cycling through 40)."""
         if not self.prompts:
-            from .adapt import prompts
+            from .adaptation.adapt import prompts
             self.prompts = prompts(self.domain, 40, letters=self._letters())
         return self.prompts[int(i) % len(self.prompts)]
 
@@ -414,7 +414,7 @@ class SpeechPlugin:
         if self.pipeline is None:
             return
         if self.enrolment is None or self.enrolment[0] != user_id:    # a new person's readings
-            from .adapt import Enrolment
+            from .adaptation.adapt import Enrolment
             self.enrolment = (user_id, Enrolment(self.pipeline.vocab, dither=self.c["stt"]["dither"]))
         with self.lock:
             self.pipeline.read_aloud(text, ctx.now, seconds, functools.partial(self._heard_reading,

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .audio import RATE, resample
 from .errors import SpeechError
+from .listening.audio import RATE, resample
 
 
 def speak(text: str, voice: str = "en-us", rate: int = 175, pitch: int = 50) -> np.ndarray:

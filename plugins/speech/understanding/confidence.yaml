@@ -1,6 +1,6 @@
 # Fitted by benchmarks/speech_calibrate.py on 595 dev commands of the speech
 # benchmark run at git 59d0ec5 (2026-12-25); refit after a change to
-# the recogniser or the understanding (plugins/speech/nlu/confidence.py).
+# the recogniser or the understanding (plugins/speech/understanding/confidence.py).
 weights:
   understanding: 0.2197
   recogniser: 3.8842

@@ -28,7 +28,7 @@ and mixture weights for each of its 5126 tied states.  From the read sentences:
 
 The result is a means file in the model's own format (:class:`Voice`), and beside it the
 weights, as the model's ``sendump``, and the variances; pocketsphinx reads them through its
-``mean``, ``sendump`` and ``var`` options, and :meth:`.stt.PocketsphinxRecognizer.use_voice`
+``mean``, ``sendump`` and ``var`` options, and :meth:`..recognition.stt.PocketsphinxRecognizer.use_voice`
 loads them.
 """
 
@@ -43,10 +43,10 @@ from pathlib import Path
 import numpy as np
 from rosa.engine.private import open_private, private_folder, write_private
 
-from .domain import LETTERS, Domain
-from .errors import SpeechError
-from .stt import dithered
-from .vocab import Vocabulary, model_path
+from ..domain import LETTERS, Domain
+from ..errors import SpeechError
+from ..recognition.stt import dithered
+from ..recognition.vocab import Vocabulary, model_path
 from .voices import variances_file, weights_file
 
 STREAMS = 3
@@ -321,7 +321,7 @@ class Enrolment:
     learns their voice from them.
 
     ``samples`` must be what the recogniser hears: 16 kHz int16 after the pipeline's noise
-    suppression (:func:`.denoise.suppress`)."""
+    suppression (:func:`..listening.denoise.suppress`)."""
 
     def __init__(self, vocab: Vocabulary, model: AcousticModel | None = None,
                  dither: float = 100.0) -> None:

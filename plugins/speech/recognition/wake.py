@@ -17,7 +17,7 @@ from typing import Protocol
 
 import numpy as np
 
-from .errors import SpeechError
+from ..errors import SpeechError
 from .stt import dithered
 from .vocab import model_path
 

@@ -17,7 +17,7 @@ heard so far are a whole command and how long the pause must be to end it:
 
 Which words end which commands, and which come before "and", are read from the domain file's
 templates, never listed here.  The settings are the ``vad`` section of the plugin config; their
-defaults are in :data:`.config.DEFAULTS` alone.
+defaults are in :data:`..config.DEFAULTS` alone.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from .nlu.understand import UNKNOWN, Understanding, Understood
+from ..understanding.understand import UNKNOWN, Understanding, Understood
 
 
 @dataclass(frozen=True)

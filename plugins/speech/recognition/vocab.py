@@ -19,8 +19,8 @@ from contextlib import redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
 
-from .domain import Domain
-from .errors import SpeechError
+from ..domain import Domain
+from ..errors import SpeechError
 
 # Letter names in CMU phones (en-us), with the British "zed" as a second Z.
 LETTER_PHONES: dict[str, list[str]] = {

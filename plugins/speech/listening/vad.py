@@ -29,9 +29,9 @@ from typing import Protocol
 
 import numpy as np
 
+from ..config import DEFAULTS
+from ..errors import SpeechError
 from .audio import FRAME_S, RATE, Frame
-from .config import DEFAULTS
-from .errors import SpeechError
 
 EPS = 1e-6                  # frame times are sums of floats: 3 frames may be 0.0899999...
 

@@ -21,7 +21,7 @@ language weight of this search is ``fwdflatlw`` (``lw`` changes only the confide
 words' posteriors in the lattice).
 
 With a person's adapted voice the domain search takes the ``adapted`` options as well
-(:data:`.config.DEFAULTS`, unless ``decoder`` sets them): a wider word beam (``fwdflatwbeam``),
+(:data:`..config.DEFAULTS`, unless ``decoder`` sets them): a wider word beam (``fwdflatwbeam``),
 since the adapted model scores the right words more surely and more of their ends are worth
 keeping alive, and a penalty on each phone (``pip``), so that a short consonant model fitted
 to this voice does not win a few frames of a vowel's onset ("the E" heard as "the B").  With
@@ -41,10 +41,10 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from .config import DEFAULTS
-from .errors import SpeechError
+from ..adaptation.voices import variances_file, weights_file
+from ..config import DEFAULTS
+from ..errors import SpeechError
 from .vocab import Vocabulary, model_path
-from .voices import variances_file, weights_file
 
 FLAT_SEARCH: dict[str, object] = {"fwdtree": False, "fwdflatlw": 10.0}
 _BLOCK = 960                                    # bytes: 480 samples, 30 ms
@@ -138,9 +138,10 @@ class PocketsphinxRecognizer:
             raise SpeechError(f"pocketsphinx could not load the {self.model} model: {exc}") from None
 
     def use_voice(self, voice: Path | None, reload: bool = False) -> None:
-        """Decode with a person's adapted means, variances and mixture weights (:mod:`.adapt`),
-        or the model's own, from the next segment on; the cepstral mean learnt so far (the
-        microphone's) carries over.  ``reload``: read the file again even if it is the one in use."""
+        """Decode with a person's adapted means, variances and mixture weights
+        (:mod:`..adaptation.adapt`), or the model's own, from the next segment on; the cepstral
+        mean learnt so far (the microphone's) carries over.  ``reload``: read the file again even
+        if it is the one in use."""
         if voice == self.voice and not reload:
             return
         config = dict(self.config)

@@ -35,8 +35,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .errors import SpeechError
-from .nlu.features import tokens
+from ..errors import SpeechError
+from ..understanding.features import tokens
 from .stt import Transcript
 
 WORDS = Path(__file__).with_name("whisper.yaml")

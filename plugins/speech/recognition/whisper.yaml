@@ -1,4 +1,4 @@
-# What Whisper (stt.engine: whisper, plugins/speech/whisper.py) is told, and how its words
+# What Whisper (stt.engine: whisper, plugins/speech/recognition/whisper.py) is told, and how its words
 # are mapped to the domain's.  Chosen on the speech benchmark's dev split only.
 #
 # prompt: the initial_prompt, the domain's vocabulary; {letters} is the table's letters.

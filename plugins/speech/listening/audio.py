@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import SpeechError
+from ..errors import SpeechError
 
 RATE = 16_000
 FRAME = 480                       # 30 ms: a frame size both VADs accept

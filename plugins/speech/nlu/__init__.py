@@ -1,1 +1,0 @@
-"""Understanding: intents and CubeAction entities from a transcript, trained on the domain file."""
