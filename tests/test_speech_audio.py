@@ -404,6 +404,17 @@ def test_speech_audio_can_be_written(tmp_path):
     assert len(read_wav(path)) > RATE // 4
 
 
+def test_everyday_pronunciations_the_dictionary_lacks_are_heard_beside_its_own():
+    """"yeah" said "yeh", "exactly" with the vowel of "egg" (recognition/variants.yaml)."""
+    from pathlib import Path
+
+    from rosa.plugins.speech.recognition.vocab import pronunciations
+    tiny = load_domain(Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml")
+    got = pronunciations({"yeah", "exactly", "explain"}, [], tiny, "test")
+    assert got["yeah"] == ["Y AE", "Y EH"]
+    assert "EH G Z AE K T L IY" in got["exactly"] and "EH K S P L EY N" in got["explain"]
+
+
 @pytest.mark.slow
 def test_the_dictionary_has_everyday_variants_and_linking_glides(tmp_path):
     from pathlib import Path

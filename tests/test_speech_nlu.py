@@ -128,6 +128,13 @@ def test_letters_may_be_written_out_in_typed_text(nlu):
     assert nlu("give me the black bee").entities["source"] == cube("B", "black")
 
 
+def test_a_typed_a_after_the_names_the_letter_but_an_article_a_names_none(nlu):
+    """A lower-case "a" or "i" is a letter only after a word of letters.yaml or a colour."""
+    assert nlu("give me the a").entities["source"]["letter"] == "A"
+    assert nlu("pick up the black i").entities["source"] == cube("I", "black")
+    assert nlu("give me a black cube").entities["source"]["letter"] is None
+
+
 def test_a_bad_template_names_the_file_line_and_path(tmp_path):
     bad = tmp_path / "bad.yaml"
     text = (FIXTURES / "tiny.yaml").read_text().replace('"(pick up | grab) <source:desc>"',

@@ -1,7 +1,7 @@
 """What the recogniser may hear, generated from the domain file: dictionary, JSGF, n-gram LM.
 
 Pronunciations come from the CMU dictionary that ships inside the ``pocketsphinx`` wheel,
-with a few everyday variants it lacks (``MORE_PHONES``), or from the domain file's
+with a few everyday variants it lacks (``variants.yaml``), or from the domain file's
 ``pronunciations``, which replace both; letters are written as one capital each and
 get their letter-name pronunciation (``B`` is ``B IY``, never the article ``a``), a name
 that starts with a vowel also after a linking r or y (:func:`letter_phones`).  The files
@@ -19,6 +19,8 @@ from contextlib import redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
 
+import yaml
+
 from ..domain import Domain
 from ..errors import SpeechError
 
@@ -30,11 +32,10 @@ LETTER_PHONES: dict[str, list[str]] = {
     "S": ["EH S"], "T": ["T IY"], "U": ["Y UW"], "V": ["V IY"], "W": ["D AH B AH L Y UW"],
     "X": ["EH K S"], "Y": ["W AY"], "Z": ["Z IY", "Z EH D"],
 }
-# Everyday pronunciations the bundled CMU dictionary lacks ("yeah" as "yeh", "exactly" and
-# "explain" with the vowel of "egg"); a domain's own ``pronunciations`` still replace them.
-MORE_PHONES: dict[str, list[str]] = {
-    "yeah": ["Y EH"], "exactly": ["EH G Z AE K T L IY"], "explain": ["EH K S P L EY N"],
-}
+# Everyday pronunciations the bundled CMU dictionary lacks, as data (``variants.yaml``); a
+# domain's own ``pronunciations`` still replace them.
+VARIANTS = Path(__file__).with_name("variants.yaml")
+MORE_PHONES: dict[str, list[str]] = yaml.safe_load(VARIANTS.read_text(encoding="utf-8"))
 
 
 _GLIDES = ("R", "Y")

@@ -28,8 +28,10 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
+import yaml
 from rosa.engine.messages import IN_GRIPPER, SPOT, WITH_USER
 
 from ..domain import Domain
@@ -37,6 +39,8 @@ from .features import OOV, sentence_features, shape, token_features, tokens
 from .softmax import SoftmaxModel
 
 UNKNOWN = "unknown"
+LETTERS_FILE = Path(__file__).with_name("letters.yaml")
+_STRICTLY_BEFORE_LETTER: list[str] = yaml.safe_load(LETTERS_FILE.read_text(encoding="utf-8"))["before_letter"]
 _RECENT = 64                     # texts whose results are kept
 _SIDE_POSITION = {"gripper": list(IN_GRIPPER), "user": list(WITH_USER)}
 _POINTING = {(False, False): "none", (True, False): "source", (False, True): "destination",
@@ -79,10 +83,10 @@ class Understanding:
                             self.colors[p[1]] = value
         # typed text writes letters in lower case too ("the white e"): such a word is a
         # letter after a word that comes before letters in the templates; one that is also
-        # a word of the domain ("a", "i") only after "the", "letter" or a colour
+        # a word of the domain ("a", "i") only after a word of ``letters.yaml`` or a colour
         self.before_letter = domain.words_before("<letter>")
         self.words = domain.vocabulary()
-        self.strictly_before_letter = {"the", "letter"} | set(self.colors)
+        self.strictly_before_letter = set(_STRICTLY_BEFORE_LETTER) | set(self.colors)
 
     def __call__(self, text: str) -> Understood:
         u = self.recent.pop(text, None)          # put back last: the least recently used go first
