@@ -11,18 +11,18 @@ from helpers import skip_without_speech
 skip_without_speech()
 
 from rosa.engine.messages import Say  # noqa: E402
-from rosa.plugins.speech.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
-from rosa.plugins.speech.denoise import Denoiser  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
 from rosa.plugins.speech.errors import SpeechError  # noqa: E402
-from rosa.plugins.speech.nlu import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.listening.audio import FRAME_S, RATE, Frame, Microphone, frames_of, read_wav  # noqa: E402
+from rosa.plugins.speech.listening.denoise import Denoiser  # noqa: E402
+from rosa.plugins.speech.listening.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
-from rosa.plugins.speech.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
+from rosa.plugins.speech.recognition.stt import PocketsphinxRecognizer, Transcript  # noqa: E402
+from rosa.plugins.speech.recognition.vocab import build  # noqa: E402
 from rosa.plugins.speech.testaudio import mix, silence, speak, speech_end, write_wav  # noqa: E402
 from rosa.plugins.speech.tts import MicGate, Speaker  # noqa: E402
-from rosa.plugins.speech.vad import Endpointer, EndpointerConfig, make_vad  # noqa: E402
-from rosa.plugins.speech.vocab import build  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
 
 LETTERS = sorted(set("ABCRSTEMOPU"))
 
@@ -402,6 +402,17 @@ def test_frames_carry_the_clock_time():
 def test_speech_audio_can_be_written(tmp_path):
     path = write_wav(tmp_path / "x.wav", speak("hello"))
     assert len(read_wav(path)) > RATE // 4
+
+
+def test_everyday_pronunciations_the_dictionary_lacks_are_heard_beside_its_own():
+    """"yeah" said "yeh", "exactly" with the vowel of "egg" (recognition/variants.yaml)."""
+    from pathlib import Path
+
+    from rosa.plugins.speech.recognition.vocab import pronunciations
+    tiny = load_domain(Path(__file__).parent / "fixtures" / "speech" / "tiny.yaml")
+    got = pronunciations({"yeah", "exactly", "explain"}, [], tiny, "test")
+    assert got["yeah"] == ["Y AE", "Y EH"]
+    assert "EH G Z AE K T L IY" in got["exactly"] and "EH K S P L EY N" in got["explain"]
 
 
 @pytest.mark.slow
