@@ -76,6 +76,7 @@ from speech_sets import (  # noqa: E402
     real_set,
     spoken,
     wake_takes,
+    wake_voices,
     whisper_model,
     wordings,
 )
@@ -362,7 +363,7 @@ class Report:
         if run is None:
             return None
         per = []
-        for v in VOICES[split]:
+        for v in wake_voices(split):
             hits = [r["wake"] > 0 for r, it in zip(run["results"], run["items"]) if it["voice"] == v.key]
             if hits:
                 per.append((str(v), 1 - float(np.mean(hits))))
