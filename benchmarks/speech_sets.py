@@ -8,7 +8,8 @@ Every choice of the speech plugin is made on **dev**; **test** is only reported 
   has espeak-ng accents and variants dev never uses (Scottish, Lancashire, West Midlands, the
   Klatt synthesiser, other pitches and rates) and piper's ``joe`` voice, a neural one, through
   the benchmark-only extra ``speech-bench`` (piper-tts is GPL, so it is never part of the
-  default install);
+  default install); dev's wake phrase is also said by :data:`WAKE_VOICES`, which neither
+  split's commands use;
 - **wordings**: dev has the template commands drawn once (``speech_commands.json``) and every
   paraphrase set the domain file was shaped on or reported against
   (``speech_paraphrases.json``); test has ``speech_test_wordings.json``, written before any
