@@ -11,8 +11,8 @@ pipeline the plugin runs (VAD, wake word, STT, NLU) frame by frame.  Parts (``--
   (white, babble and reverberation in turn), without the wake word (the microphone open);
 - ``adapted``: each voice first reads 40 other commands in 10 dB white noise, as at WS2's
   registration, and the commands are decoded with its adapted model, clean and at 10 dB;
-- ``online``: no enrolment; each voice's commands in turn at 10 dB, the voice learnt anew
-  from the commands understood (the plugin's ``adapt.online``);
+- ``online``: no enrolment; each voice's commands in turn, clean and at 10 dB, the voice
+  learnt anew from the commands understood (the plugin's ``adapt.online``);
 - ``wake``: the wake phrase alone, once per command, clean and at 10 dB: missed, per voice;
 - ``fa``: licence texts read aloud without the wake word (false alarms per hour);
 - ``general``: pocketsphinx's general English model, no domain knowledge (the baseline);
@@ -229,8 +229,9 @@ def main(argv: list[str] | None = None) -> int:
                 kind = NOISES[k % len(NOISES)]
                 if mine:
                     online = {k_: {**LISTEN.get(k_, {}), **v_} for k_, v_ in {**LISTEN, **overrides}.items()}
-                    chunks.append((f"online {split} 10.0|{kind}#{k:03d}", mine, online, (kind, 10.0),
-                                   str(cache), False, None))
+                    for level, noise in ((None, None), (10.0, (kind, 10.0))):
+                        chunks.append((f"online {split} {level}|{kind}#{k:03d}", mine, online, noise,
+                                       str(cache), False, None))
     chunks.sort(key=lambda c: -sum(len(it["text"]) for it in c[1])
                 * (4 if "general" in c[0] else 3 if "whisper" in c[0] else 1))
     parts_done: dict[str, dict[str, Any]] = {}
@@ -344,7 +345,8 @@ class Report:
         names = [("plain None", "ours, clean")] + \
                 [(f"plain {lv}", f"ours, noise {lv:g} dB") for lv in self.levels] + \
                 [(f"plain 10.0|{k}", f"  … {k} only, 10 dB") for k in NOISES] + \
-                [("online 10.0", "ours, learning each voice online (no enrolment), 10 dB"),
+                [("online None", "ours, learning each voice online (no enrolment), clean"),
+                 ("online 10.0", "ours, learning each voice online (no enrolment), 10 dB"),
                  ("adapted None", f"ours, after enrolment ({self.enrolled} commands read), clean"),
                  ("adapted 10.0", f"ours, after enrolment ({self.enrolled} commands read), 10 dB"),
                  ("general None", "baseline: general LM, every 2nd command, clean"),
