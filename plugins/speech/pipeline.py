@@ -202,11 +202,13 @@ class SpeechPipeline:
         elif not rest:
             self.ep.complete = heard      # the wake phrase alone
         else:
-            complete = self.end.is_complete(rest) and self.end.ends_as_said(rest)
-            if complete:
+            wait: float | None = None     # None: the endpointer's long silence
+            if self.end.is_complete(rest) and self.end.ends_as_said(rest):
                 wait = self.end.wait(rest, self.per_word(len(text.split())))
-                complete = quiet >= wait - EPS
-                self.go_on_wait = None if complete else wait
+            elif self.end.looks_whole(rest):
+                wait = self.end.p.doubt   # likely whole (:mod:`.listening.endpoint`)
+            complete = wait is not None and quiet >= wait - EPS
+            self.go_on_wait = None if complete else wait
             self.ep.complete = complete
 
     def per_word(self, words: int) -> float:
@@ -230,8 +232,9 @@ class SpeechPipeline:
         return t.text, t.confidence
 
     def _fit(self, text: str) -> bool:
-        """Whether ``text`` is a whole command whose cubes the table has (:mod:`.understanding.refuse`)."""
-        if not self.end.is_complete(text):
+        """Whether ``text`` is a whole command, ending as said, whose cubes the table has
+        (:mod:`.understanding.refuse`)."""
+        if not (self.end.is_complete(text) and self.end.ends_as_said(text)):
             return False
         u = self.nlu(text)
         return not (u.entities and self.refusals is not None and self.refusals.why(text, u.entities))
