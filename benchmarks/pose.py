@@ -25,11 +25,11 @@ plugin.  Run from the repository root:
   ``benchmarks/pointing.py`` drives its simulated 13-dot test with the dev figures on dev
   and the test figures on test.
 - Live: a workstation with the face and gesture plugins reading one 640x480 video on the
-  wall clock, as a webcam set-up would, for one person and for two, with and without the
-  hand model: frames the gesture plugin analysed a second, the face plugin's, and the
-  engine's ticks; side by side, before (each plugin its own reader, Pose in image mode, the
-  gesture plugin's own face detection) and after (one shared reader, Pose in video mode,
-  searches by the face plugin's boxes).
+  wall clock, as a webcam set-up would, for one person (with and without the hand model),
+  two and three: the user's bodies a second and each bystander's, the face plugin's frames
+  and the engine's ticks; side by side, before (everyone's Pose and hands on every frame) and
+  after (the schedule of ``plugins/gesture/schedule.py``: the user's on every frame, the
+  bystanders' Pose in turn).
 """
 
 from __future__ import annotations
@@ -210,17 +210,19 @@ def letterbox(rgb: np.ndarray) -> np.ndarray:
 
 
 def scenes() -> dict[str, np.ndarray]:
+    """The live scenes: one of ``bus.jpg``'s pedestrians, two, and three (the two and a copy
+    of one of them beside them)."""
     bus = face_photos.rgb("bus")
-    return {"one person": letterbox(bus[380:1000, 200:400]), "two people": letterbox(bus[300:1000, 0:500])}
+    two = bus[300:1000, 0:500]
+    return {"one person": letterbox(bus[380:1000, 200:400]), "two people": letterbox(two),
+            "three people": letterbox(np.concatenate([two, bus[300:1000, 200:400]], axis=1))}
 
 
 VARIANTS = {
-    # each plugin its own reader of the file (the face plugin a copy), Pose per frame, the
-    # gesture plugin's own face detection: the camera side as it was before issue 21's
-    # shared source
-    "before": {"copy": True, "gesture": "pose_mode: image, people: {faces: false}"},
-    # one reader of the file, Pose per tracked person, the face plugin's boxes searched by
-    "after": {"copy": False, "gesture": "pose_mode: video, people: {faces: true}"},
+    # everyone's Pose and hands on every frame: the camera side before the schedule
+    "before": {"people": "{bystanders: 1}", "hands": "{bystanders: true}"},
+    # the user's Pose and hands on every frame, bystanders' Pose on every 3rd (schedule.py)
+    "after": {"people": "{bystanders: 3}", "hands": "{bystanders: false}"},
 }
 
 
@@ -239,15 +241,11 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
             writer.write(cv2.cvtColor(noisy.astype(np.uint8), cv2.COLOR_RGB2BGR))
         writer.release()
         how = VARIANTS[variant]
-        face_video = folder / "v.avi"
-        if how["copy"]:
-            face_video = folder / "face.avi"
-            face_video.write_bytes((folder / "v.avi").read_bytes())
-        gesture = (f"{{source: {folder / 'v.avi'}, rate: 30, {how['gesture']}"
-                   + ("" if hands else ", hands: false") + "}")
+        gesture = (f"{{source: {folder / 'v.avi'}, rate: 30, people: {how['people']}, "
+                   f"hands: {how['hands'] if hands else 'false'}}}")
         (folder / "ws.yaml").write_text(
             "workstation: live\nplugins:\n"
-            f"  - use: face\n    config: {{source: {face_video}}}\n"
+            f"  - use: face\n    config: {{source: {folder / 'v.avi'}}}\n"
             f"  - use: gesture\n    config: {gesture}\n"
             "trace: {view: none}\n", encoding="utf-8")
         loaded = load_workstation(folder / "ws.yaml", WallClock())
@@ -277,7 +275,10 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
     face_scored = [a for a in attention if a.timestamp - attention[0].timestamp >= 2.0] if attention else []
     ms = np.array([d for t, d in ticks if t >= warm]) * 1000
     ids = sorted({b.body_id for b in scored})
-    return {"pose_fps": rate([b.timestamp for b in scored]),
+    # each body's own rate; the user (the nearest: no one signs in here) is the one most seen
+    per_id = {i: rate([b.timestamp for b in scored if b.body_id == i]) for i in ids}
+    user = max(ids, key=lambda i: (sum(b.body_id == i for b in scored), -i)) if ids else -1
+    return {"pose_fps": rate([b.timestamp for b in scored]), "user": user, "per_id": per_id,
             "face_fps": rate([a.timestamp for a in face_scored]),
             "faces": len(recorder.of("message", "face")), "ids": ids,
             "tick": (float(np.median(ms)), float(np.percentile(ms, 99)), float(ms.max())),
@@ -316,10 +317,12 @@ def live_rows(runs: dict[tuple[str, bool, str], dict]) -> list[Row]:
     for (scene, hands, variant), r in runs.items():
         what = (f"live, {scene}, {'with' if hands else 'without'} the hand model, face plugin "
                 f"running, {variant}")
-        out.append((f"{what}: pose frames analysed a second",
-                    f"{r['pose_fps']:.1f} (face plugin {r['face_fps']:.1f}, {r['faces']} Face "
-                    f"messages; body ids {r['ids']})",
-                    f">= {FPS_TARGET:g}", verdict(r["pose_fps"] >= FPS_TARGET)))
+        user = r["per_id"].get(r["user"], 0.0)
+        others = [f"{v:.1f}" for i, v in sorted(r["per_id"].items()) if i != r["user"]]
+        out.append((f"{what}: the user's body a second (bystanders' each)",
+                    f"{user:.1f} ({' / '.join(others) or 'none'}; frames analysed "
+                    f"{r['pose_fps']:.1f}; face plugin {r['face_fps']:.1f}; body ids {r['ids']})",
+                    f">= {FPS_TARGET:g}", verdict(user >= FPS_TARGET)))
         med, p99, mx = r["tick"]
         out.append((f"{what}: engine tick (median, p99, max)",
                     f"{med:.1f} / {p99:.1f} / {mx:.1f} ms over {r['ticks']} ticks", "the loop never waits",
@@ -365,12 +368,13 @@ def main(argv: list[str] | None = None) -> int:
         "line of sight; median and p90 over the people's joints seen on the photo "
         f"({j['sway']['dev']['joints']['ends']} ends, {j['sway']['dev']['joints']['forearm']} forearm "
         "joints)",
-        "live: one 640x480 MJPG video, 30 frames a second, the gesture plugin asked for up to 30 a "
-        "second, the face plugin for its default 15; 2 s of warm-up unscored; both plugins' models "
-        "run on the same 2 cores; before: each plugin its own reader (the face plugin a copy of the "
-        "file), Pose in image mode, the gesture plugin's own face detection; after: one shared "
-        "reader, Pose in video mode, searches by the face plugin's Face boxes where it publishes "
-        "them (only faces it can identify: 80 px and sharp; else the own detection)",
+        "live: one 640x480 MJPG video, 30 frames a second, read once for both plugins, the gesture "
+        "plugin asked for up to 30 a second, the face plugin for its default 15; 2 s of warm-up "
+        "unscored; both plugins' models run on the same 2 cores; Pose in video mode; nobody signs "
+        "in, so the user is the nearest (the largest head), the body seen most; three people: the two "
+        "and a copy of one of them beside them; before: everyone's Pose and hands on every frame "
+        "(people: {bystanders: 1}, hands: {bystanders: true}); after: the defaults, the user's Pose "
+        "and hands on every frame, each bystander's Pose on every 3rd frame, no hands",
         "plugin statuses at the end of each live run: " + "; ".join(
             f"{s}{', hands' if h else ''}, {v}: face {r['status'].get('face')}, "
             f"gesture {r['status'].get('gesture')}"

@@ -35,6 +35,7 @@ from .bodies import to_body
 from .finder import Finder, FinderSettings, Person
 from .models import Box
 from .placement import Intrinsics
+from .schedule import Schedule
 
 KEEP = 64                  # bodies waiting for the loop, at most (the oldest go first)
 
@@ -51,6 +52,8 @@ class CameraSettings:
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
     pose_mode: str = "video"           # Pose per tracked person ("video", chosen on dev) or per frame
     faces: bool = True                 # search by the face plugin's boxes when it reads this source
+    bystanders: int = 3                # a bystander's Pose on every this many frames (1: every frame)
+    bystander_hands: bool = False      # the hand model on bystanders' hands too
     finder: FinderSettings = field(default_factory=FinderSettings)
 
 
@@ -86,6 +89,9 @@ class PoseBodies:
         self.tracker = Tracker(settings.forget_after, settings.min_iou, settings.max_shift)
         self.last_search = -float("inf")
         self.faces = FaceBoxes()
+        self.schedule = Schedule(settings.bystanders, settings.bystander_hands,
+                                 seen=settings.finder.min_visibility)
+        self.session: int | None = None        # the signed-in person's body, set from the loop
 
     def camera(self, frame: np.ndarray) -> Intrinsics:
         if self.intrinsics is not None:
@@ -104,12 +110,18 @@ class PoseBodies:
         if search:
             self.last_search = t
         faces = self.faces.near(t, self.s.finder.discover) if search and self.s.faces else None
-        people = self.finder.find(frame, known, search, [track.id for track in tracks], faces)
+        due = self.schedule.due({track.id: track.reading for track in tracks})
+        people = self.finder.find(frame, known, search, [track.id for track in tracks], faces,
+                                  [track.id in due for track in tracks], hands=False)
         seen, _ = self.tracker.update(people, t)
         self.finder.forget(set(self.tracker.tracks))
+        self.schedule.choose(self.tracker.tracks, self.session)
+        people = [self.finder.with_hands(frame, p) if self.schedule.gets_hands(track.id) else p
+                  for track, p in zip(seen, people)]
         camera = self.camera(frame)
         bodies = []
         for track, person in zip(seen, people):
+            track.reading = person                 # with its hands, for the frame after
             body = to_body(person, track.id, t, camera, depth, self.s.finder.min_visibility)
             if body is not None:
                 bodies.append(body)
@@ -175,6 +187,11 @@ class CameraSource:
             out = list(self.ready)
             self.ready.clear()
         return out
+
+    def focus(self, session_body: int | None) -> None:
+        """The signed-in person's body (None or negative: nobody): the one analysed fully on
+        every frame (:mod:`.schedule`); set on the loop, read on the camera thread."""
+        self.pipeline.session = session_body if session_body is not None and session_body >= 0 else None
 
     def see_face(self, face: Face) -> None:
         """A face the face plugin found: kept to search by when it reads this very source

@@ -12,8 +12,8 @@
         loop: false                 # play a video or folder again at its end
         rate: 15                    # frames analysed a second, at most
         camera: {fov_deg: 60}       # or focal_px: the intrinsics, for placing bodies in metres
-        people: {max: 4, discover: 0.5, min_visibility: 0.5, forget_after: 1.0}
-        hands: {complexity: 1}      # MediaPipe Hands on each hand seen; false: none
+        people: {max: 4, discover: 0.5, min_visibility: 0.5, forget_after: 1.0, bystanders: 3}
+        hands: {complexity: 1, bystanders: false}   # MediaPipe Hands on the user's hands; false: none
         ray: fused                  # elbow_wrist, elbow_hand, shoulder_hand, head_hand,
                                     # index_finger or fused (see rays.py)
         filter: {median: 3, min_cutoff: 1, beta: 4, d_cutoff: 1}   # on the table point; false: none
@@ -94,11 +94,18 @@ SCHEMA: dict[str, Any] = {
                                             "description": "find people by the face plugin's "
                                                            "face boxes when it reads the same "
                                                            "source (else by the plugin's own "
-                                                           "face detection)"}}},
+                                                           "face detection)"},
+                                  "bystanders": {"type": "integer", "minimum": 1, "maximum": 30,
+                                                 "description": "a bystander's Pose on every this "
+                                                                "many frames, in turn (the user's "
+                                                                "on every frame; 1: everyone's)"}}},
         "hands": {"oneOf": [
             {"const": False},
             {"type": "object", "additionalProperties": False,
-             "properties": {"complexity": {"enum": [0, 1]}}}],
+             "properties": {"complexity": {"enum": [0, 1]},
+                            "bystanders": {"type": "boolean",
+                                           "description": "also on bystanders' hands (else the "
+                                                          "user's alone)"}}}],
             "description": "MediaPipe Hands on each hand seen (hand state, finger); false: none"},
         "ray": {"enum": list(METHODS), "description": "how the pointing ray is formed"},
         "filter": {"oneOf": [{"const": False}, FILTER],
@@ -192,4 +199,6 @@ def camera_settings(config: dict[str, Any]) -> CameraSettings:
         min_iou=float(people.get("min_iou", d.min_iou)),
         max_shift=float(people.get("max_shift", d.max_shift)),
         faces=bool(people.get("faces", d.faces)),
+        bystanders=int(people.get("bystanders", d.bystanders)),
+        bystander_hands=bool(hands.get("bystanders", d.bystander_hands)) if hands else d.bystander_hands,
         pose_mode=str(config.get("pose_mode", d.pose_mode)), finder=finder)

@@ -185,17 +185,31 @@ class Finder:
         return out
 
     def find(self, rgb: np.ndarray, known: list[Person], search: bool,
-             keys: list[int] | None = None, faces: list[Box] | None = None) -> list[Person]:
+             keys: list[int] | None = None, faces: list[Box] | None = None,
+             look: list[bool] | None = None, hands: bool = True) -> list[Person]:
         """The people in ``rgb``: those ``known`` from the frame before (by ``keys``, their
         track ids, for the tracked models) and, with ``search``, new faces and a search of the
         whole frame.  ``faces``: the face boxes to search by (the face plugin's), instead of
-        running the face detector."""
+        running the face detector.  ``look``: which of the ``known`` are looked for on this
+        frame (:mod:`.schedule`; default all); the others are left out of what is found, but
+        their heads are still hidden from everyone else's crop, and a body over their last
+        box is taken for them, not for someone new.  ``hands``: run the hand model on
+        everyone found (else :meth:`with_hands` does it for whom it is wanted)."""
         looks: list[tuple[Box, Box]] = []                       # (head, crop)
         models: list[PoseModel | None] = []
+        wanted: list[bool] = []
+        skipped: list[Person] = []
         for i, k in enumerate(known[:self.s.max_people]):
+            if look is not None and not look[i]:
+                looks.append((k.head, self.region(k.head)))
+                models.append(None)
+                wanted.append(False)
+                skipped.append(k)
+                continue
             crop, model = self._crop(keys[i] if keys is not None else None, k.head)
             looks.append((k.head, crop))
             models.append(model)
+            wanted.append(True)
         for face in (self.heads.heads(rgb) if faces is None else faces) if search else []:
             centre = np.array([(face[0] + face[2]) / 2, (face[1] + face[3]) / 2])
             if any(_inside(centre, _scaled(h, 1.5)) or iou(face, h) > 0.2 for h, _ in looks):
@@ -203,37 +217,42 @@ class Finder:
             if len(looks) < self.s.max_people:
                 looks.append((face, self.region(face)))
                 models.append(None)
+                wanted.append(True)
         found: list[Person] = []
         heads = [h for h, _ in looks]
-        missed = [i for i in range(len(looks)) if not self._look_for(rgb, i, looks, found, models[i])]
+        missed = [i for i in range(len(looks))
+                  if wanted[i] and not self._look_for(rgb, i, looks, found, models[i], skipped)]
         if search:
             before = len(found)
             for tile in self.tiles(rgb.shape[1], rgb.shape[0]):
-                if len(found) >= self.s.max_people:
+                if len(found) + len(skipped) >= self.s.max_people:
                     break
                 hide = heads + [p.head for p in found]
                 person = self._look(rgb, tile, hide)
-                if person is not None and self._new(person, heads, found):
+                if person is not None and self._new(person, heads, found + skipped):
                     found.append(self._refined(rgb, person, hide))
             if len(found) > before:          # with them hidden, those missed may show
                 for i in missed:
-                    self._look_for(rgb, i, looks, found, models[i])
-                found = _distinct(found)
-        if self.hands is not None:
-            found = [self._with_hands(rgb, p) for p in found]
+                    self._look_for(rgb, i, looks, found, models[i], skipped)
+                found = _distinct(found, skipped)
+        if hands and self.hands is not None:
+            found = [self.with_hands(rgb, p) for p in found]
         return found
 
     def _look_for(self, rgb: np.ndarray, i: int, looks: list[tuple[Box, Box]],
-                  found: list[Person], model: PoseModel | None = None) -> bool:
+                  found: list[Person], model: PoseModel | None = None,
+                  skipped: list[Person] | None = None) -> bool:
         """Look for the person of ``looks[i]`` (head, crop), the other heads hidden, with
         ``model`` (their own) or the static one; add them to ``found`` and say whether they
-        were there.  Someone else found there is added too, and the crop looked at again with
-        them hidden."""
+        were there.  Someone else found there (none of ``found`` nor of the ``skipped``, those
+        not looked for on this frame) is added too, and the crop looked at again with them
+        hidden."""
         head, crop = looks[i]
         heads = [h for h, _ in looks]
         hide = [h for j, h in enumerate(heads) if j != i] + [p.head for p in found]
         person = self._look(rgb, crop, hide, model)
-        if person is not None and not _near(person, head) and self._new(person, heads, found):
+        if (person is not None and not _near(person, head)
+                and self._new(person, heads, found + (skipped or []))):
             found.append(self._refined(rgb, person, hide))
             person = self._look(rgb, crop, [*hide, found[-1].head], model)
         if person is not None and _near(person, head) and self._new(person, [], found):
@@ -277,8 +296,11 @@ class Finder:
         trunk = pixels[[i for i in (11, 12, 23, 24) if vis[i] >= need]]
         return Person(Landmarks(pixels, lm.world, vis), head, _union(head, _bounds(trunk)))
 
-    def _with_hands(self, rgb: np.ndarray, person: Person) -> Person:
-        assert self.hands is not None
+    def with_hands(self, rgb: np.ndarray, person: Person) -> Person:
+        """``person`` with the hand model's hands (as :meth:`find` gives them with ``hands``);
+        as it is without a hand model."""
+        if self.hands is None:
+            return person
         px, vis = person.landmarks.pixels, person.landmarks.visibility
         hands = {}
         for side, (elbow, wrist, knuckle) in HAND_SIDES.items():
@@ -316,15 +338,16 @@ class Finder:
         return Person(lm, person.head, person.box, hands)
 
 
-def _distinct(found: list[Person]) -> list[Person]:
-    """``found`` without the bodies that are part of another: a person whose nose is in the
-    box of someone with a larger head.  When someone is missed on their own crop, the search
-    hides their head and Pose may take their trunk for a small person of its own; once the
-    missed one is found again, that one is dropped (``zidane.jpg`` under sensor noise gave the
-    man on the right a second, small body on his chest)."""
+def _distinct(found: list[Person], skipped: list[Person] | None = None) -> list[Person]:
+    """``found`` without the bodies that are part of another (of ``found``, or of the
+    ``skipped``, not looked for on this frame, by their last box): a person whose nose is in
+    the box of someone with a larger head.  When someone is missed on their own crop, the
+    search hides their head and Pose may take their trunk for a small person of its own; once
+    the missed one is found again, that one is dropped (``zidane.jpg`` under sensor noise gave
+    the man on the right a second, small body on his chest)."""
     return [p for p in found if not any(
         q is not p and _size(q.head) > _size(p.head) and _inside(p.landmarks.pixels[0], q.box)
-        for q in found)]
+        for q in found + (skipped or []))]
 
 
 def hanging(pixels: np.ndarray, visibility: np.ndarray, side: str, seen: float) -> bool:

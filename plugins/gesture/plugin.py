@@ -115,7 +115,9 @@ class GesturePlugin:
 
     @hookimpl
     def rosa_reads(self) -> dict[str, bool]:
-        return {"gesture_paused": False}       # set by the session while the robot moves
+        # gesture_paused: set by the session while the robot moves; session_body: whose body
+        # a camera analyses fully on every frame (schedule.py)
+        return {"gesture_paused": False, "session_body": False}
 
     # -- running -----------------------------------------------------------------------
 
@@ -173,6 +175,10 @@ class GesturePlugin:
     @hookimpl
     def rosa_tick(self, now: float) -> None:
         if self.source is not None:
+            focus = getattr(self.source, "focus", None)
+            if focus is not None:
+                session = self.context.blackboard.get("session_body", -1)
+                focus(session if isinstance(session, int) else None)
             try:
                 bodies = self.source.poll(now)
             except Exception:

@@ -4,7 +4,13 @@ Both hand tips (the hands where a tracker gives no tips) must be ``above`` metre
 ``Head`` joint (the head's centre) and both wrists over it too, so that a hand scratching the
 head or one arm raised to point is no stop.  Held for ``hold`` seconds, it fires once; the
 hands must come down before it fires again.  A dropout shorter than ``grace`` (a frame or
-two in which the tracker loses a hand) does not restart the hold.
+two in which the tracker loses a hand) does not restart the hold: only a frame that shows
+the hands down more than ``grace`` after they were last seen up does.  Frames that do not
+come at all are no dropout: a camera analyses a bystander on every few frames only
+(:mod:`.schedule`), and a loaded machine analyses everyone at a few frames a second, so
+the hands seen up on each of a body's frames for ``hold`` seconds fire it whatever the gap.
+(A body unseen for longer than the plugin's ``forget_after`` is forgotten, and its hold
+with it.)
 
 Why ``hold`` defaults to 0.3 s and not more: it is there to reject tracking glitches, a few
 frames in which joints jump, not to tell a stop from a stretch.  A stretch with both arms up
@@ -50,9 +56,9 @@ class StopGesture:
 
     def __call__(self, joints: Joints, now: float) -> bool:
         """Whether the stop fires on this frame, taken at ``now``."""
-        if self.last_up is not None and now - self.last_up > self.grace:
-            self.since, self.fired = None, False      # down (or unseen) long enough: re-armed
         if not self.raised(joints):
+            if self.last_up is not None and now - self.last_up > self.grace:
+                self.since, self.fired = None, False  # seen down long enough: re-armed
             return False
         if self.since is None:
             self.since = now

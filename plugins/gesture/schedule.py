@@ -1,0 +1,102 @@
+"""Who the camera side analyses on a frame, and how fully: the :class:`Schedule`.
+
+Each person costs a Pose run and up to two hand-model runs a frame, so with two or three
+people in view everyone's frames fall below what pointing needs.  But only one person's
+pointing fills a command, and the others' bodies are needed only for the stop gesture
+and to tell whose pointing it is.  So:
+
+- **The user** is the signed-in person's body (the session's ``session_body``, handed in by
+  the plugin); with nobody signed in, or their body not in view, the person with the largest
+  head (the nearest) among those seen on a few frames, kept while nobody's head is
+  ``switch`` times larger, so that the choice does not flip between two people of about one
+  size, nor to a body that showed up on a frame.  Their Pose runs on every frame, and
+  the hand model on their hands (those not hanging by the body: :mod:`.finder`).
+- **Bystanders**' Pose runs on every ``every``-th frame, in turn: on each frame at most
+  ``ceil(bystanders / every)`` of those who have waited ``every - 1`` frames, the longest
+  waiting first, so that the frames cost about the same.  Their hands are not looked at
+  (``hands`` false): a stretched arm still points (:mod:`.pointer`), and their pointing
+  still carries their own body.
+- **A raised bystander**, both wrists above their shoulders on their last pose (the stop
+  gesture coming), gets every frame until the hands come down, so that the stop's hold
+  (0.3 s) runs at the user's rate and a bystander's stop fires within about one bystander
+  period (``every`` frames) more than the user's.
+
+The schedule sees only track ids and each track's latest pose (:class:`~.finder.Person`);
+it is the same every run for the same frames.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+from rosa.plugins.vision.tracker import Track
+
+from .finder import Person
+
+SHOULDERS, WRISTS = (11, 12), (15, 16)
+
+
+def _head(person: Person) -> float:
+    box = person.head
+    return max(box[2] - box[0], box[3] - box[1])
+
+
+def raised(person: Person, seen: float) -> bool:
+    """Whether both of ``person``'s wrists are seen above their shoulders (image pixels)."""
+    px, vis = person.landmarks.pixels, person.landmarks.visibility
+    if min(vis[i] for i in (*SHOULDERS, *WRISTS)) < seen:
+        return False
+    return bool(max(px[w][1] for w in WRISTS) < min(px[s][1] for s in SHOULDERS))
+
+
+class Schedule:
+    """Which tracked people get Pose on a frame (:meth:`due`) and who the user is
+    (:meth:`choose`); ``every`` 1 analyses everyone fully on every frame."""
+
+    def __init__(self, every: int = 3, hands: bool = False, switch: float = 1.25,
+                 seen: float = 0.5, steady: int = 3) -> None:
+        self.every, self.hands, self.switch, self.seen = max(int(every), 1), hands, switch, seen
+        self.steady = steady
+        self.user: int | None = None
+        self.waited: dict[int, int] = {}        # track id: frames since their last Pose
+
+    def choose(self, tracks: Mapping[int, Track], session: int | None) -> int | None:
+        """The user among ``tracks`` (track id: track, its latest pose its ``reading``):
+        ``session`` (the signed-in person's body) when tracked, else the nearest of those
+        seen on ``steady`` frames (a body that showed up on a frame or two is more often a
+        glitch than someone new), kept while nobody is ``switch`` times larger."""
+        if session is not None and session in tracks:
+            self.user = session
+            return self.user
+        steady = {k: t for k, t in tracks.items() if t.hits >= self.steady} or dict(tracks)
+        if not steady:
+            self.user = None
+            return self.user
+        largest = max(sorted(steady), key=lambda i: _head(steady[i].reading))
+        if self.user not in tracks or (
+                self.user not in steady and largest != self.user) or (
+                _head(steady[largest].reading) > self.switch * _head(tracks[self.user].reading)):
+            self.user = largest
+        return self.user
+
+    def due(self, tracks: Mapping[int, Person]) -> set[int]:
+        """The track ids whose Pose runs on this frame: the user, raised bystanders, and the
+        bystanders whose turn it is; counts the frame."""
+        for key in [k for k in self.waited if k not in tracks]:
+            del self.waited[key]
+        if self.every == 1:
+            chosen = set(tracks)
+        else:
+            chosen = {k for k, p in tracks.items() if k == self.user or raised(p, self.seen)}
+            rest = [k for k in tracks if k not in chosen]
+            turn = sorted((k for k in rest if self.waited.get(k, math.inf) >= self.every - 1),
+                          key=lambda k: (-self.waited.get(k, math.inf), k))
+            chosen |= set(turn[:math.ceil(len(rest) / self.every)])
+        for k in tracks:
+            self.waited[k] = 0 if k in chosen else self.waited.get(k, 0) + 1
+        return chosen
+
+    def gets_hands(self, key: int) -> bool:
+        """Whether the hand model runs on this track's hands."""
+        return self.hands or self.every == 1 or key == self.user
