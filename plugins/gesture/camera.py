@@ -3,7 +3,10 @@
 Each analysed frame: find the people and their poses (:mod:`.finder`), keep each one's id
 from frame to frame by the overlap of their head-and-trunk boxes (the camera plugins' shared
 :class:`~rosa.plugins.vision.tracker.Tracker`), and make each one a ``Body``
-(:mod:`.bodies`) stamped with the frame's time on the workstation clock.
+(:mod:`.bodies`) stamped with the frame's time on the workstation clock.  Not everyone is
+analysed on every frame (:mod:`.schedule`): the user (the signed-in person's body, which the
+plugin hands in, :meth:`CameraSource.focus`) gets Pose and hands on every frame, each
+bystander Pose on every few frames, so a bystander's ``Body`` comes on those frames only.
 
 Frames are read as the face plugin reads them (:mod:`rosa.plugins.vision`).  On the wall
 clock a :class:`~rosa.plugins.vision.worker.FrameWorker` thread reads and analyses them,
@@ -110,12 +113,13 @@ class PoseBodies:
         if search:
             self.last_search = t
         faces = self.faces.near(t, self.s.finder.discover) if search and self.s.faces else None
+        self.schedule.choose(self.tracker.tracks, self.session)    # the session may have changed
         due = self.schedule.due({track.id: track.reading for track in tracks})
         people = self.finder.find(frame, known, search, [track.id for track in tracks], faces,
                                   [track.id in due for track in tracks], hands=False)
         seen, _ = self.tracker.update(people, t)
         self.finder.forget(set(self.tracker.tracks))
-        self.schedule.choose(self.tracker.tracks, self.session)
+        self.schedule.choose(self.tracker.tracks, self.session)    # among this frame's tracks
         people = [self.finder.with_hands(frame, p) if self.schedule.gets_hands(track.id) else p
                   for track, p in zip(seen, people)]
         camera = self.camera(frame)

@@ -27,7 +27,8 @@ is looked for on a crop of their own:
    from the forearm and the knuckles Pose gives), and a hand whose wrist is not at Pose's
    wrist is someone else's.  A hand the model is sure is of the other side means Pose put
    this wrist on someone else's hand: the arm's wrist and hand are left out.  An arm hanging
-   by the body points at nothing, and its hand is not looked at.
+   by the body points at nothing, and its hand is not looked at.  The camera side runs this
+   for the user alone (:meth:`Finder.with_hands`, :mod:`.schedule`).
 
 With a ``tracked`` model maker (Pose's video mode) each person known by a key (their track
 id) is looked for with a Pose instance of their own, on a crop kept where it was while their
