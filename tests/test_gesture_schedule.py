@@ -189,3 +189,14 @@ def test_the_stop_holds_across_frames_that_do_not_come():
     stop = StopGesture(hold=0.3, grace=0.1)
     fired = [k for k in range(0, 30, 3) if stop(up, k / RATE)]  # a body on every 3rd frame: 0.2 s apart
     assert fired == [6]                                          # 0.4 s: the first frame past the hold
+
+
+def test_when_frames_come_slowly_a_bystander_is_still_seen_twice_a_second_and_keeps_their_id():
+    scene = Scene({NEAR: (150, 120, 40), FAR: (450, 120, 32)})
+    bodies = pipeline(scene)
+    seen: dict[int, list[float]] = {}
+    for k in range(20):                                          # 3 frames a second
+        for body in bodies.frame(scene.frame(), k / 3):
+            seen.setdefault(body.body_id, []).append(k / 3)
+    assert len(seen) == 2                                        # nobody forgotten and found anew
+    assert all(max(np.diff(times)) <= 0.5 + 1e-9 for times in seen.values())

@@ -93,7 +93,8 @@ class PoseBodies:
         self.last_search = -float("inf")
         self.faces = FaceBoxes()
         self.schedule = Schedule(settings.bystanders, settings.bystander_hands,
-                                 seen=settings.finder.min_visibility)
+                                 seen=settings.finder.min_visibility,
+                                 wait=min(0.5, settings.forget_after / 2))
         self.session: int | None = None        # the signed-in person's body, set from the loop
 
     def camera(self, frame: np.ndarray) -> Intrinsics:
@@ -114,7 +115,7 @@ class PoseBodies:
             self.last_search = t
         faces = self.faces.near(t, self.s.finder.discover) if search and self.s.faces else None
         self.schedule.choose(self.tracker.tracks, self.session)    # the session may have changed
-        due = self.schedule.due({track.id: track.reading for track in tracks})
+        due = self.schedule.due({track.id: track.reading for track in tracks}, t)
         people = self.finder.find(frame, known, search, [track.id for track in tracks], faces,
                                   [track.id in due for track in tracks], hands=False)
         seen, _ = self.tracker.update(people, t)

@@ -13,13 +13,15 @@ and to tell whose pointing it is.  So:
   the hand model on their hands (those not hanging by the body: :mod:`.finder`).
 - **Bystanders**' Pose runs on every ``every``-th frame, in turn: on each frame at most
   ``ceil(bystanders / every)`` of those who have waited ``every - 1`` frames, the longest
-  waiting first, so that the frames cost about the same.  Their hands are not looked at
+  waiting first, so that the frames cost about the same; and never more than ``wait``
+  (0.5 s) apart, however slowly frames come, so that a bystander keeps their id (the tracker
+  forgets a person unseen for a second).  Their hands are not looked at
   (``hands`` false): a stretched arm still points (:mod:`.pointer`), and their pointing
   still carries their own body.
 - **A raised bystander**, both wrists above their shoulders on their last pose (the stop
   gesture coming), gets every frame until the hands come down, so that the stop's hold
-  (0.3 s) runs at the user's rate and a bystander's stop fires within about one bystander
-  period (``every`` frames) more than the user's.
+  (0.3 s) runs at the user's rate and a bystander's stop fires at most one bystander period
+  later than the user's: ``every`` frames (0.2 s at 15 frames a second), at most ``wait``.
 
 The schedule sees only track ids and each track's latest pose (:class:`~.finder.Person`);
 it is the same every run for the same frames.
@@ -55,11 +57,13 @@ class Schedule:
     (:meth:`choose`); ``every`` 1 analyses everyone fully on every frame."""
 
     def __init__(self, every: int = 3, hands: bool = False, switch: float = 1.25,
-                 seen: float = 0.5, steady: int = 3) -> None:
+                 seen: float = 0.5, steady: int = 3, wait: float = 0.5) -> None:
         self.every, self.hands, self.switch, self.seen = max(int(every), 1), hands, switch, seen
-        self.steady = steady
+        self.steady, self.wait = steady, wait
         self.user: int | None = None
         self.waited: dict[int, int] = {}        # track id: frames since their last Pose
+        self.ran: dict[int, float] = {}         # track id: when their Pose last ran
+        self.last: float | None = None          # the frame before's time
 
     def choose(self, tracks: Mapping[int, Track], session: int | None) -> int | None:
         """The user among ``tracks`` (track id: track, its latest pose its ``reading``):
@@ -80,21 +84,29 @@ class Schedule:
             self.user = largest
         return self.user
 
-    def due(self, tracks: Mapping[int, Person]) -> set[int]:
-        """The track ids whose Pose runs on this frame: the user, raised bystanders, and the
-        bystanders whose turn it is; counts the frame."""
+    def due(self, tracks: Mapping[int, Person], now: float) -> set[int]:
+        """The track ids whose Pose runs on the frame at ``now``: the user, raised
+        bystanders, the bystanders whose turn it is, and any who would otherwise go unseen
+        for more than ``wait`` seconds (frames come slowly: a bystander unseen for the
+        tracker's ``forget_after`` would lose their id); counts the frame."""
         for key in [k for k in self.waited if k not in tracks]:
             del self.waited[key]
+            self.ran.pop(key, None)
+        period = now - self.last if self.last is not None else 0.0
+        self.last = now
         if self.every == 1:
             chosen = set(tracks)
         else:
-            chosen = {k for k, p in tracks.items() if k == self.user or raised(p, self.seen)}
+            chosen = {k for k, p in tracks.items() if k == self.user or raised(p, self.seen)
+                      or now + period - self.ran.get(k, now) > self.wait}
             rest = [k for k in tracks if k not in chosen]
             turn = sorted((k for k in rest if self.waited.get(k, math.inf) >= self.every - 1),
                           key=lambda k: (-self.waited.get(k, math.inf), k))
             chosen |= set(turn[:math.ceil(len(rest) / self.every)])
         for k in tracks:
             self.waited[k] = 0 if k in chosen else self.waited.get(k, 0) + 1
+            if k in chosen or k not in self.ran:
+                self.ran[k] = now
         return chosen
 
     def gets_hands(self, key: int) -> bool:
