@@ -226,6 +226,31 @@ VARIANTS = {
 }
 
 
+class RunCounter:
+    """Counts the gesture plugin's Pose and hand-model runs while a live run goes (the
+    models' classes wrapped, put back by :meth:`stop`): what a frame costs, whatever the
+    machine's load."""
+
+    def __init__(self) -> None:
+        from rosa.plugins.gesture import models
+
+        self.calls = {"pose": 0, "hand": 0}
+        self.saved = [(models.MediaPipePose, "pose"), (models.MediaPipeHands, "hand")]
+        self.originals = [getattr(cls, name) for cls, name in self.saved]
+        for (cls, name), original in zip(self.saved, self.originals):
+            setattr(cls, name, self._counted(name, original))
+
+    def _counted(self, name: str, original):
+        def run(model, *args):
+            self.calls[name] += 1
+            return original(model, *args)
+        return run
+
+    def stop(self) -> None:
+        for (cls, name), original in zip(self.saved, self.originals):
+            setattr(cls, name, original)
+
+
 def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after") -> dict:
     from rosa.engine.clock import WallClock
     from rosa.engine.loop import Engine
@@ -249,6 +274,7 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
             f"  - use: gesture\n    config: {gesture}\n"
             "trace: {view: none}\n", encoding="utf-8")
         loaded = load_workstation(folder / "ws.yaml", WallClock())
+        runs = RunCounter()
         recorder = Recorder()
         loaded.runtime.trace.listen(recorder)
         engine = Engine(loaded)
@@ -264,6 +290,7 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
             engine.runtime.clock.sleep_until(engine.runtime.clock.now() + rest)
         status = dict(engine.host.status)
         engine.stop()
+        runs.stop()
 
     def rate(times: list[float]) -> float:
         times = sorted(set(times))
@@ -278,7 +305,9 @@ def live(frame: np.ndarray, hands: bool, seconds: float, variant: str = "after")
     # each body's own rate; the user (the nearest: no one signs in here) is the one most seen
     per_id = {i: rate([b.timestamp for b in scored if b.body_id == i]) for i in ids}
     user = max(ids, key=lambda i: (sum(b.body_id == i for b in scored), -i)) if ids else -1
+    frames = max(len({b.timestamp for b in bodies}), 1)
     return {"pose_fps": rate([b.timestamp for b in scored]), "user": user, "per_id": per_id,
+            "runs": {k: v / frames for k, v in runs.calls.items()},
             "face_fps": rate([a.timestamp for a in face_scored]),
             "faces": len(recorder.of("message", "face")), "ids": ids,
             "tick": (float(np.median(ms)), float(np.percentile(ms, 99)), float(ms.max())),
@@ -323,6 +352,8 @@ def live_rows(runs: dict[tuple[str, bool, str], dict]) -> list[Row]:
                     f"{user:.1f} ({' / '.join(others) or 'none'}; frames analysed "
                     f"{r['pose_fps']:.1f}; face plugin {r['face_fps']:.1f}; body ids {r['ids']})",
                     f">= {FPS_TARGET:g}", verdict(user >= FPS_TARGET)))
+        out.append((f"{what}: Pose and hand-model runs a frame analysed",
+                    f"{r['runs']['pose']:.2f} / {r['runs']['hand']:.2f}", "-", "info"))
         med, p99, mx = r["tick"]
         out.append((f"{what}: engine tick (median, p99, max)",
                     f"{med:.1f} / {p99:.1f} / {mx:.1f} ms over {r['ticks']} ticks", "the loop never waits",
