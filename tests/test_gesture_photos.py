@@ -67,8 +67,10 @@ def test_the_man_pointing_in_zidane_jpg_gives_a_ray_the_way_he_points():
     frame = photo("zidane")
     settings = CameraSettings()
     bodies = PoseBodies(load_finder(settings), settings)
+    latest = {}
     for k in range(3):                          # three frames of a still scene, 15 a second
-        seen = bodies.frame(frame, k / 15)
+        latest.update({b.body_id: b for b in bodies.frame(frame, k / 15)})
+    seen = list(latest.values())                # a bystander's body comes on every 3rd frame
     camera = bodies.camera(frame)
     (body, side), = [(b, s) for b in seen for s in ("Left", "Right")
                      if getattr(b, s.lower() + "_hand") == "finger"]
@@ -135,8 +137,9 @@ def test_a_video_of_two_people_gives_each_a_body_whose_id_stays_theirs_the_same_
     assert len(ids) == 2, f"ids {ids}: each person should keep one"
     left, right = (min(ids, key=lambda i: centre(bodies, i)), max(ids, key=lambda i: centre(bodies, i)))
     assert centre(bodies, left) < 250 < centre(bodies, right)  # one each side of x = 250
-    for body_id in ids:                                         # seen on (nearly) every frame
-        assert sum(1 for b in bodies if b.body_id == body_id) >= 0.9 * len(frames)
+    bystander, user = sorted(sum(1 for b in bodies if b.body_id == i) for i in ids)
+    assert user >= 0.9 * len(frames)                            # the nearest: (nearly) every frame
+    assert bystander >= len(frames) / 3 - 1                     # the other: every 3rd (schedule.py)
     again = bodies_of(tmp_path, walk, pose_mode)
     assert [b.to_dict() for b in again] == [b.to_dict() for b in bodies]
 
@@ -151,7 +154,7 @@ def wander(pose_mode: str) -> tuple[set[int], float]:
     """The body ids over 15 frames of ``zidane.jpg`` under sensor noise, and how far the two
     men's hand tips wander over them (metres, the median over the hands seen every frame)."""
     frame = photo("zidane")
-    settings = CameraSettings(hands=False, pose_mode=pose_mode)
+    settings = CameraSettings(hands=False, pose_mode=pose_mode, bystanders=1)   # both, every frame
     bodies = PoseBodies(load_finder(settings), settings)
     tips: dict[tuple[int, str], list] = {}
     for k in range(15):

@@ -9,9 +9,12 @@ is looked for on a crop of their own:
    (``discover`` seconds, and on every frame while nobody is known) a search adds each face
    the face detector finds that is none of theirs, and looks over the whole frame for
    someone whose face the detector misses (in profile, turned away): the frame, and each
-   end of it.  So someone new is seen within ``discover`` seconds, and a frame between
-   searches costs one pose per person.  The faces may come from the face plugin instead
-   (``faces``: its boxes on the same frames), which saves running a detector twice.
+   end of it, all three while nobody is known, else one a search, in turn (each is a Pose
+   run, and at a few frames a second a search every ``discover`` seconds is every other
+   frame).  So someone new is seen within ``discover`` seconds by their face, within three
+   times that without one, and a frame between searches costs one pose per person.  The
+   faces may come from the face plugin instead (``faces``: its boxes on the same frames),
+   which saves running a detector twice.
 2. **The crop**: around the head, three and a half head sizes to either side (an arm
    stretched out) and from one and a half above to six below.
 3. **The others hidden**: every other person's head is blacked out in that crop.  Pose's own
@@ -136,6 +139,7 @@ class Finder:
         self.heads, self.pose, self.hands, self.s = heads, pose, hands, settings
         self.tracked = tracked
         self.own: dict[int, tuple[PoseModel, Box, Box]] = {}    # key: model, head, crop
+        self.turn = 0                                            # the next search's tile
 
     def _crop(self, key: int | None, head: Box) -> tuple[Box, PoseModel | None]:
         """Where to look for the person known by ``key`` under ``head``, and with which model:
@@ -225,7 +229,10 @@ class Finder:
                   if wanted[i] and not self._look_for(rgb, i, looks, found, models[i], skipped)]
         if search:
             before = len(found)
-            for tile in self.tiles(rgb.shape[1], rgb.shape[0]):
+            tiles = self.tiles(rgb.shape[1], rgb.shape[0])
+            if known:                        # one tile a search, in turn (each is a Pose run)
+                tiles, self.turn = [tiles[self.turn % len(tiles)]], self.turn + 1
+            for tile in tiles:
                 if len(found) + len(skipped) >= self.s.max_people:
                     break
                 hide = heads + [p.head for p in found]
