@@ -129,7 +129,7 @@ class SpeechPipeline:
             gated = self.gate.is_closed(frame.t)
             if gated:
                 frame = Frame(frame.t, _SILENCE)
-            heard = None
+            heard, room = None, frame.samples
             if self.denoise is not None:
                 # the recogniser gets the cleaned audio a frame late; the VAD judges the
                 # newest frame at once, and its time is the one the segment keeps
@@ -137,7 +137,7 @@ class SpeechPipeline:
                 if cleaned is None:
                     continue
                 frame, heard = Frame(frame.t, cleaned.samples), self.denoise.heard
-            for kind, data in self.ep(frame, heard):
+            for kind, data in self.ep(frame, heard, learn=not gated, room=room):
                 if kind == "start":
                     self._start(data)
                 elif kind == "audio":
@@ -214,19 +214,27 @@ class SpeechPipeline:
         return (self.ep.last_voice - self.speech_start) / max(words, 1)
 
     def _best(self, t: Transcript, pausing: bool = False) -> tuple[str, float]:
-        """The recogniser's best words and confidence, unless they make no whole command and
-        one of its next best guesses does (N-best rescoring by the NLU); such a guess gets
-        half the confidence, so the dialogue is likelier to confirm it.  During a pause, words
-        that may go on ("put the black A") are kept as they are, and no guess may add or
-        drop the wake phrase."""
+        """The recogniser's best words, unless they make no whole command the table allows
+        (:meth:`_fit`) and one of its next best guesses does (N-best rescoring by the
+        understanding): then the first such guess, in the recogniser's order, with half the
+        confidence, so the dialogue is likelier to confirm it.  During a pause, words that may
+        go on ("put the black A") are kept as they are, and no guess may add or drop the wake
+        phrase."""
         heard, rest = strip_phrase(self.wake.phrase, t.text)
-        if not rest or self.end.is_complete(rest) or (pausing and self.end.may_continue(rest)):
+        if not rest or self._fit(rest) or (pausing and self.end.may_continue(rest)):
             return t.text, t.confidence
         for text in t.alternatives:
             h, alt = strip_phrase(self.wake.phrase, text)
-            if h == heard and alt and self.end.is_complete(alt):
+            if h == heard and alt and self._fit(alt):
                 return text, t.confidence / 2
         return t.text, t.confidence
+
+    def _fit(self, text: str) -> bool:
+        """Whether ``text`` is a whole command whose cubes the table has (:mod:`.nlu.refuse`)."""
+        if not self.end.is_complete(text):
+            return False
+        u = self.nlu(text)
+        return not (u.entities and self.refusals is not None and self.refusals.why(text, u.entities))
 
     def _end(self, t: float) -> None:
         self.in_segment = False
@@ -305,7 +313,8 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
     vocab = build(understand.domain, letters, wake["phrase"], cache, "config.wake.phrase")
     endpointer = Endpointer(make_vad(vad["engine"], vad["aggressiveness"]), EndpointerConfig(
         **{k: vad[k] for k in ("threshold", "onset", "pre_roll", "hangover", "silence",
-                               "quick_silence", "max_length")}))
+                               "quick_silence", "max_length", "above_floor", "floor_over",
+                               "floor_hold", "babble_share")}))
     recognizer: Recognizer
     if stt["engine"] == "whisper":
         from .whisper import DomainWords, WhisperRecognizer, load_model
@@ -313,7 +322,7 @@ def assemble(c: dict[str, dict[str, Any]], understand: Understanding, letters: l
                                        DomainWords.load(understand.domain), letters, stt["beam"])
     else:
         recognizer = PocketsphinxRecognizer(vocab, stt["model"], stt["dither"], stt.get("decoder"),
-                                            stt["nbest"])
+                                            stt["nbest"], stt["adapted"])
     detector = make_wake(wake["detector"], wake["phrase"], wake["threshold"], stt["dither"])
     pipeline = SpeechPipeline(endpointer, recognizer, detector, understand, gate, publish,
                               PipelineConfig.of(c), CommandEnd(understand, Pauses.of(vad)))
