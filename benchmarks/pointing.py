@@ -33,10 +33,10 @@ condition (3 times the jitter, and outliers) is an assumption, said so in the no
   what ``benchmarks/pose.py`` measures of MediaPipe Pose on real photos (dev copies for the
   dev persons, test copies for the test ones), seen by a webcam in front of the person, in
   both of Pose's modes, each with the frame-to-frame correlation pose.py measures (an AR(1)
-  process): in video mode (the default) with the Kinect's settings and with the camera
+  process): in image mode (the default) with the Kinect's settings and with the camera
   source's own (``rosa.plugins.gesture.pointer.CAMERA_POINTING``: filter, hysteresis,
-  dwell, the shoulder anchor and the steady hold), chosen on the dev table with video
-  mode's typical jitter; in image mode (an option) with those same camera settings.
+  dwell, the shoulder anchor and the steady hold), chosen on the dev table with image
+  mode's typical jitter; in video mode (an option) with those same camera settings.
 """
 
 from __future__ import annotations
@@ -394,9 +394,10 @@ def pose_figures(quick: bool) -> dict | str:
 
 
 POSE_STATS = {"median": "typical joint", "p90": "unsure arm"}
-# Pose's modes (the camera side's pose_mode): video, the default, first; the settings are
-# chosen with its jitter, and image mode is measured with them and the raw ray only
-POSE_MODES = {"video": "video mode", "image": "image mode (option)"}
+# Pose's modes (the camera side's pose_mode): image, the default, first; the settings are
+# chosen with its jitter, and video mode is measured with them and the raw ray only
+POSE_MODES = {"image": "image mode", "video": "video mode (option)"}
+DEFAULT_MODE = next(iter(POSE_MODES))
 
 
 def choose_camera(lanes: Lanes, method: str) -> dict:
@@ -434,8 +435,8 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
 def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
     """The 13-dot test and the table's selections with the pose model's jitter, in each of
     Pose's modes: that of its typical joint (the median) and of the arms it is unsure of (the
-    90th percentile); in video mode (the default) raw, with the Kinect's settings and with the
-    camera source's own, chosen here on dev with video mode's typical jitter; in image mode
+    90th percentile); in image mode (the default) raw, with the Kinect's settings and with the
+    camera source's own, chosen here on dev with image mode's typical jitter; in video mode
     raw and with the camera's."""
     figures = pose_figures(quick)
     if isinstance(figures, str):
@@ -447,10 +448,10 @@ def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
         for stat in POSE_STATS:
             kn = {split: PoseJitter.of(f, stat) for split, f in figures[mode].items()}
             lanes = {split: table_lanes(split, "pose", method, quick, kn[split]) for split in ("dev", "test")}
-            if camera is None:     # chosen with video mode's typical jitter, the first mode and stat
+            if camera is None:     # chosen with the default mode's typical jitter, the first stat
                 camera = choose_camera(lanes["dev"], method)
             settings = {"kinect": kinect, "unheld": camera["unheld"], "camera": camera["config"]}
-            if mode != "video":
+            if mode != DEFAULT_MODE:
                 settings = {"camera": camera["config"]}
             for m in POSE_METHODS:
                 progress(f"13-dot test, pose jitter ({mode}, {stat}): {m} ...")
@@ -619,8 +620,9 @@ def camera_notes(r: dict) -> list[str]:
     same = (CAMERA_POINTING.filter, CAMERA_POINTING.anchor, CAMERA_POINTING.hysteresis,
             CAMERA_POINTING.dwell, CAMERA_POINTING.hold) == (f, a, k.hysteresis, k.dwell, h)
     return [
-        f"camera source chosen on the dev table with video mode's typical pose jitter ({cam['tried']} "
-        f"filter, anchor, hysteresis, dwell and hold sets tried): table point running median of {f.median}, "
+        f"camera source chosen on the dev table with {DEFAULT_MODE} mode's typical pose jitter "
+        f"({cam['tried']} filter, anchor, hysteresis, dwell and hold sets tried): table point running "
+        f"median of {f.median}, "
         f"One Euro min_cutoff {f.min_cutoff:g} Hz, beta {f.beta:g}; shoulder anchor {anchor}; hysteresis "
         f"{k.hysteresis:g} cell (under 0.5, so that a neighbouring cell stays reachable); "
         f"dwell {k.dwell:g} s; steady hold {hold} ({len(CAMERA_HOLDS)} holds tried on that filter and "
@@ -656,12 +658,12 @@ def notes(r: dict) -> list[str]:
         "hand model's jitter is unmeasured); a Kinect gives none, so it is not a candidate",
         "pose jitter: benchmarks/pose.py's figures (zidane.jpg and bus.jpg under sensor noise and sway, "
         "dev seeds for the dev persons, test seeds for the test persons), in metres whatever the "
-        "distance, the camera in front of the person; video mode (the camera side's default) and image "
-        "mode (pose_mode: image), each part's jitter an AR(1) process with the correlation pose.py fits "
+        "distance, the camera in front of the person; image mode (the camera side's default) and video "
+        "mode (pose_mode: video), each part's jitter an AR(1) process with the correlation pose.py fits "
         "(kinematic.correlated, as the Kinect's), its level the measured spread times the fit's level; "
         "the same 1 cm per-person offset as the Kinect's (assumption); video mode's smoothing is "
         "simulated as noise only (its lag on a real move is not); rows with the Kinect's settings use "
-        "its dev choice above, rows with the camera's those chosen below (image mode: the same "
+        "its dev choice above, rows with the camera's those chosen below (video mode: the same "
         "settings, one CAMERA_POINTING for both modes)",
         *camera_notes(r),
         "13-dot targets: 3 x 3 over 2.0 x 1.2 m centred 1.4 m above the floor, and 4 between (assumption)",

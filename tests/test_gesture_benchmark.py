@@ -14,8 +14,8 @@ FIGURES = ("13-dot spread at 2.5 m, elbow_hand, raw", "paper 3.88 cm", "paper 0.
            "13-dot spread at 2.5 m, fused, smoothed", "13-dot accuracy", "stress noise",
            "selections right", "time to select", "cell changes in a 2 s hold",
            "pose model keypoint jitter on real photos", "chosen on dev", "plugin defaults",
-           "pose jitter (video mode, typical joint), fused, camera's settings",
-           "pose jitter (image mode (option), typical joint), fused, camera's settings", "camera defaults",
+           "pose jitter (image mode, typical joint), fused, camera's settings",
+           "pose jitter (video mode (option), typical joint), fused, camera's settings", "camera defaults",
            "correlation from frame to frame")
 
 

@@ -53,7 +53,7 @@ class CameraSettings:
     forget_after: float = 1.0          # seconds a person may go unseen and keep their id
     min_iou: float = 0.3               # boxes overlapping this much are one person ...
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
-    pose_mode: str = "video"           # Pose per tracked person ("video", chosen on dev) or per frame
+    pose_mode: str = "image"           # Pose on each frame afresh ("image", chosen on dev) or per person
     faces: bool = True                 # search by the face plugin's boxes when it reads this source
     bystanders: int = 3                # a bystander's Pose on every this many frames (1: every frame)
     bystander_hands: bool = False      # the hand model on bystanders' hands too
