@@ -37,23 +37,35 @@ def template(raised: bool) -> np.ndarray:
 
 
 class Scene:
-    """People as coloured head squares on a black frame; the stand-in models' call log."""
+    """People as coloured head squares on a black frame; the stand-in models' call log.
+    ``coats``: a patch on a person's sleeve that Pose takes for a small person's head when
+    no head is left to see (as MediaPipe Pose did with every head hidden on a search),
+    colour: (x, y, size) about the owner's head centre, in their head sizes."""
 
-    def __init__(self, people: dict[int, tuple[float, float, float]]) -> None:
+    def __init__(self, people: dict[int, tuple[float, float, float]],
+                 coats: dict[int, tuple[int, float, float, float]] | None = None) -> None:
         self.people = people                       # colour: (head centre x, y, size)
+        self.coats = coats or {}                   # colour: (owner's colour, x, y, size)
         self.raised: set[int] = set()
         self.poses: list[int] = []                 # the colour each Pose run found
         self.hands = 0
 
     def frame(self) -> np.ndarray:
         rgb = np.zeros((480, 640, 3), np.uint8)
-        for colour, (x, y, s) in self.people.items():
+        for colour, (x, y, s) in self.places().items():
             rgb[int(y - s / 2):int(y + s / 2), int(x - s / 2):int(x + s / 2)] = colour
         return rgb
 
-    def blobs(self, rgb: np.ndarray) -> dict[int, tuple[float, float, float, float]]:
+    def places(self) -> dict[int, tuple[float, float, float]]:
+        out = dict(self.people)
+        for colour, (owner, dx, dy, size) in self.coats.items():
+            x, y, s = self.people[owner]
+            out[colour] = (x + dx * s, y + dy * s, size * s)
+        return out
+
+    def blobs(self, rgb: np.ndarray, coats: bool = False) -> dict[int, tuple[float, float, float, float]]:
         out = {}
-        for colour in self.people:
+        for colour in self.coats if coats else self.people:
             ys, xs = np.nonzero(rgb[:, :, 0] == colour)
             if len(xs) > 20:
                 out[colour] = (float(xs.min()), float(ys.min()), float(xs.max() + 1), float(ys.max() + 1))
@@ -65,13 +77,13 @@ class FakePose:
         self.scene = scene
 
     def pose(self, rgb: np.ndarray) -> Landmarks | None:
-        blobs = self.scene.blobs(rgb)
+        blobs = self.scene.blobs(rgb) or self.scene.blobs(rgb, coats=True)
         if not blobs:
             return None
         colour = max(blobs, key=lambda c: (blobs[c][2] - blobs[c][0]) * (blobs[c][3] - blobs[c][1]))
         x0, y0, x1, y1 = blobs[colour]
         self.scene.poses.append(colour)
-        s = self.scene.people[colour][2]
+        s = self.scene.places()[colour][2]
         shape = template(colour in self.scene.raised)
         pixels = shape * s + ((x0 + x1) / 2, (y0 + y1) / 2)
         world = np.column_stack([(shape - shape[[23, 24]].mean(axis=0)) * 0.2, np.zeros(33)])
@@ -200,3 +212,18 @@ def test_when_frames_come_slowly_a_bystander_is_still_seen_twice_a_second_and_ke
             seen.setdefault(body.body_id, []).append(k / 3)
     assert len(seen) == 2                                        # nobody forgotten and found anew
     assert all(max(np.diff(times)) <= 0.5 + 1e-9 for times in seen.values())
+
+
+def test_a_search_never_takes_a_bystanders_sleeve_for_someone_new():
+    # with every known head hidden, a search's Pose finds a small "person" on each one's
+    # sleeve, its nose outside their head-and-trunk box (benchmarks/pose.py's three people
+    # gave such finds ids 4-9, on bystanders skipped on that frame and on those analysed)
+    coats = {NEAR + 1: (NEAR, 1.3, 2.0, 0.6), FAR + 1: (FAR, 1.3, 2.0, 0.6),
+             FARTHER + 1: (FARTHER, 1.3, 2.0, 0.6)}
+    for every in (3, 1):
+        scene = Scene(three().people, coats)
+        seen = run(scene, pipeline(scene, bystanders=every), range(45))   # 6 searches
+        assert sorted(seen) == [1, 2, 3], f"every {every}: body ids {sorted(seen)}"
+        assert any(c in scene.poses for c in coats)                     # the sleeves were found
+        counts = sorted(len(frames) for frames in seen.values())
+        assert counts[-1] == 45 and counts[0] >= (14 if every == 3 else 45)   # nobody lost either

@@ -25,7 +25,12 @@ is looked for on a crop of their own:
    hidden too, and the first crop is looked at again.  In a whole-frame search only someone
    new counts.  A body whose nose lies in the box of someone with a larger head is part of
    theirs (with a missed person's head hidden, Pose can take their trunk for a small person)
-   and is dropped.
+   and is dropped; so is someone found where nobody was looked for whose nose lies on a
+   known person's body below their shoulders (within ``outline`` head sizes of their
+   points): with every head hidden, a search's Pose takes a coat or a sleeve for a small
+   person of its own.  Known
+   here includes those not looked for on this frame (:mod:`.schedule`), by their last pose,
+   so that such a find is never taken for someone new next to a bystander.
 5. **Hands**: for each wrist seen, MediaPipe Hands runs on a square around the hand (sized
    from the forearm and the knuckles Pose gives), and a hand whose wrist is not at Pose's
    wrist is someone else's.  A hand the model is sure is of the other side means Pose put
@@ -77,6 +82,9 @@ class FinderSettings:
     handedness: float = 0.8          # a hand model this sure the hand is the other side's
     steady: float = 0.25             # a tracked crop stays while the head moves under this many
                                      # head sizes (and its size under this share) from its own
+    outline: float = 1.0             # a nose below someone's shoulders and within this many of
+                                     # their head sizes of their points is on their body
+    larger: float = 1.25             # ... unless its head is this much larger than theirs
 
 
 @dataclass(frozen=True)
@@ -263,18 +271,36 @@ class Finder:
                 and self._new(person, heads, found + (skipped or []))):
             found.append(self._refined(rgb, person, hide))
             person = self._look(rgb, crop, [*hide, found[-1].head], model)
-        if person is not None and _near(person, head) and self._new(person, [], found):
+        if person is not None and _near(person, head) and self._new(person, [], found, body=False):
             found.append(person)
             return True
         return False
 
-    @staticmethod
-    def _new(person: Person, heads: list[Box], found: list[Person]) -> bool:
+    def _new(self, person: Person, heads: list[Box], found: list[Person], body: bool = True) -> bool:
         """Whether ``person`` is none of the ``heads`` looked for nor anyone ``found``: not
-        their head, nor a body with its head in theirs (a found body whose head was hidden)."""
+        their head, nor a body with its head in theirs (a found body whose head was hidden),
+        nor (``body``: someone found where they were not looked for) a body on theirs
+        (:meth:`on_body`)."""
         nose = person.landmarks.pixels[0]
         return not any(_near(person, h) for h in heads) and not any(
-            iou(person.box, p.box) > 0.3 or _inside(nose, p.box) for p in found)
+            iou(person.box, p.box) > 0.3 or _inside(nose, p.box) or (body and self.on_body(person, p))
+            for p in found)
+
+    def on_body(self, person: Person, other: Person) -> bool:
+        """Whether ``person``'s nose lies on ``other``'s body below their shoulders: within
+        ``outline`` of ``other``'s head sizes of the points of theirs that are seen, and
+        ``person``'s head not ``larger`` times theirs (someone nearer, in front).  With
+        ``other``'s head hidden, Pose takes their coat or arm for a small person; their
+        head-and-trunk box (:meth:`_new`) misses one on a sleeve (``benchmarks/pose.py``'s
+        three people gave such bodies ids of their own)."""
+        px, vis = other.landmarks.pixels, other.landmarks.visibility
+        nose, size = person.landmarks.pixels[0], _size(other.head)
+        if nose[1] <= max(px[11][1], px[12][1]) or _size(person.head) > self.s.larger * size:
+            return False
+        seen = px[vis >= self.s.min_visibility]
+        x0, y0, x1, y1 = _bounds(seen if len(seen) else px)
+        pad = self.s.outline * size
+        return _inside(nose, (x0 - pad, y0 - pad, x1 + pad, y1 + pad))
 
     def _refined(self, rgb: np.ndarray, person: Person, hide: list[Box]) -> Person:
         """Someone found where they were not looked for, looked at again on a crop around
