@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import numpy as np
 from rosa.plugins.gesture.camera import CameraSettings, PoseBodies
-from rosa.plugins.gesture.finder import Finder
+from rosa.plugins.gesture.finder import Finder, Person
 from rosa.plugins.gesture.kinematic import Person as Arm
 from rosa.plugins.gesture.kinematic import hand_landmarks
 from rosa.plugins.gesture.models import Landmarks
+from rosa.plugins.gesture.schedule import Schedule
 from rosa.plugins.gesture.stop import StopGesture
+from rosa.plugins.vision.tracker import Track
 
 RATE = 15.0                       # frames analysed a second
 
@@ -227,3 +229,21 @@ def test_a_search_never_takes_a_bystanders_sleeve_for_someone_new():
         assert any(c in scene.poses for c in coats)                     # the sleeves were found
         counts = sorted(len(frames) for frames in seen.values())
         assert counts[-1] == 45 and counts[0] >= (14 if every == 3 else 45)   # nobody lost either
+
+
+def test_the_user_keeps_the_role_unless_someone_is_clearly_nearer_for_more_than_a_pose():
+    def head(x: float, size: float) -> Person:
+        box = (x - size / 2, 100 - size / 2, x + size / 2, 100 + size / 2)
+        pixels = template(False) * size + (x, 100)
+        return Person(Landmarks(pixels, np.zeros((33, 3)), np.ones(33)), box, box)
+
+    schedule, tracks = Schedule(), {}
+    sizes = {1: [40] * 5 + [28] + [40] * 4 + [28] * 5,   # one pose's head small, then stepping back
+             2: [36] * 15}                               # a little farther, beside them
+    chosen = []
+    for k in range(15):
+        for key, s in sizes.items():
+            tracks[key] = Track(key, head(100.0 * key, s[k]), 0.0, k / RATE, k + 1)
+        chosen.append(schedule.choose(tracks, None))
+    assert chosen[:12] == [1] * 12            # one small head (36 is 1.29 times 28) keeps the role
+    assert chosen[12:] == [2] * 3             # a smaller head on most of the last 5 poses hands it on

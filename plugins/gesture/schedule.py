@@ -9,7 +9,10 @@ and to tell whose pointing it is.  So:
   the plugin); with nobody signed in, or their body not in view, the person with the largest
   head (the nearest) among those seen on a few frames, kept while nobody's head is
   ``switch`` times larger, so that the choice does not flip between two people of about one
-  size, nor to a body that showed up on a frame.  Their Pose runs on every frame, and
+  size, nor to a body that showed up on a frame.  A head's size is the median of its last
+  ``sizes`` poses, so that one pose whose head came out small (turned aside, the ears
+  hidden) does not hand the role to someone else; once handed on, the role stays with the
+  new user by the same rule.  Their Pose runs on every frame, and
   the hand model on their hands (those not hanging by the body: :mod:`.finder`).
 - **Bystanders**' Pose runs on every ``every``-th frame, in turn: on each frame at most
   ``ceil(bystanders / every)`` of those who have waited ``every - 1`` frames, the longest
@@ -30,6 +33,8 @@ it is the same every run for the same frames.
 from __future__ import annotations
 
 import math
+import statistics
+from collections import deque
 from collections.abc import Mapping
 
 from rosa.plugins.vision.tracker import Track
@@ -57,10 +62,12 @@ class Schedule:
     (:meth:`choose`); ``every`` 1 analyses everyone fully on every frame."""
 
     def __init__(self, every: int = 3, hands: bool = False, switch: float = 1.25,
-                 seen: float = 0.5, steady: int = 3, wait: float = 0.5) -> None:
+                 seen: float = 0.5, steady: int = 3, wait: float = 0.5, sizes: int = 5) -> None:
         self.every, self.hands, self.switch, self.seen = max(int(every), 1), hands, switch, seen
         self.steady, self.wait = steady, wait
         self.user: int | None = None
+        self.heads: dict[int, tuple[float, deque[float]]] = {}   # track id: (seen, head sizes)
+        self.sizes = sizes
         self.waited: dict[int, int] = {}        # track id: frames since their last Pose
         self.ran: dict[int, float] = {}         # track id: when their Pose last ran
         self.last: float | None = None          # the frame before's time
@@ -70,6 +77,7 @@ class Schedule:
         ``session`` (the signed-in person's body) when tracked, else the nearest of those
         seen on ``steady`` frames (a body that showed up on a frame or two is more often a
         glitch than someone new), kept while nobody is ``switch`` times larger."""
+        size = self._sizes(tracks)
         if session is not None and session in tracks:
             self.user = session
             return self.user
@@ -77,12 +85,26 @@ class Schedule:
         if not steady:
             self.user = None
             return self.user
-        largest = max(sorted(steady), key=lambda i: _head(steady[i].reading))
+        largest = max(sorted(steady), key=lambda i: size[i])
         if self.user not in tracks or (
                 self.user not in steady and largest != self.user) or (
-                _head(steady[largest].reading) > self.switch * _head(tracks[self.user].reading)):
+                size[largest] > self.switch * size[self.user]):
             self.user = largest
         return self.user
+
+    def _sizes(self, tracks: Mapping[int, Track]) -> dict[int, float]:
+        """Each track's head size: the median over its last ``sizes`` poses (a pose is
+        counted once, by the time it was seen)."""
+        for key in [k for k in self.heads if k not in tracks]:
+            del self.heads[key]
+        out = {}
+        for key, track in tracks.items():
+            seen, sizes = self.heads.setdefault(key, (math.nan, deque(maxlen=self.sizes)))
+            if track.last_seen != seen:
+                sizes.append(_head(track.reading))
+                self.heads[key] = (track.last_seen, sizes)
+            out[key] = statistics.median(sizes)
+        return out
 
     def due(self, tracks: Mapping[int, Person], now: float) -> set[int]:
         """The track ids whose Pose runs on the frame at ``now``: the user, raised
