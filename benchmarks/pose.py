@@ -480,7 +480,8 @@ def main(argv: list[str] | None = None) -> int:
         "joints)",
         "live: one 640x480 MJPG video, 30 frames a second, read once for both plugins, the gesture "
         "plugin asked for up to 30 a second, the face plugin for its default 15; 2 s of warm-up "
-        "unscored; both plugins' models run on the same 2 cores; Pose in video mode; nobody signs "
+        "unscored; both plugins' models run on the same 2 cores; Pose in "
+        f"{CameraSettings().pose_mode} mode (the default); nobody signs "
         "in, so the user is the nearest (the largest head), the body seen most; three people: the two "
         "and a copy of one of them beside them; before: everyone's Pose and hands on every frame "
         "(people: {bystanders: 1}, hands: {bystanders: true}); after: the defaults, the user's Pose "
