@@ -26,8 +26,8 @@ is looked for on a crop of their own:
    new counts.  A body whose nose lies in the box of someone with a larger head is part of
    theirs (with a missed person's head hidden, Pose can take their trunk for a small person)
    and is dropped; so is someone found where nobody was looked for whose nose lies on a
-   known person's body below their shoulders (within ``outline`` head sizes of their
-   points): with every head hidden, a search's Pose takes a coat or a sleeve for a small
+   known person's body below their shoulders (within ``outline`` head sizes beside their
+   head-and-trunk box): with every head hidden, a search's Pose takes a coat or a sleeve for a small
    person of its own.  Known
    here includes those not looked for on this frame (:mod:`.schedule`), by their last pose,
    so that such a find is never taken for someone new next to a bystander.
@@ -83,7 +83,8 @@ class FinderSettings:
     steady: float = 0.25             # a tracked crop stays while the head moves under this many
                                      # head sizes (and its size under this share) from its own
     outline: float = 1.0             # a nose below someone's shoulders and within this many of
-                                     # their head sizes of their points is on their body
+                                     # their head sizes beside their head-and-trunk box is on
+                                     # their body
     larger: float = 1.25             # ... unless its head is this much larger than theirs
 
 
@@ -288,19 +289,22 @@ class Finder:
 
     def on_body(self, person: Person, other: Person) -> bool:
         """Whether ``person``'s nose lies on ``other``'s body below their shoulders: within
-        ``outline`` of ``other``'s head sizes of the points of theirs that are seen, and
-        ``person``'s head not ``larger`` times theirs (someone nearer, in front).  With
-        ``other``'s head hidden, Pose takes their coat or arm for a small person; their
-        head-and-trunk box (:meth:`_new`) misses one on a sleeve (``benchmarks/pose.py``'s
-        three people gave such bodies ids of their own)."""
+        ``outline`` of ``other``'s head sizes to either side of their head-and-trunk box,
+        down to their lowest point seen, and ``person``'s head not ``larger`` times theirs
+        (someone nearer, in front).  With ``other``'s head hidden, Pose takes their coat or
+        sleeve for a small person just outside that box (``benchmarks/pose.py``'s three
+        people gave such bodies ids of their own).  Not their arms' reach: Pose can put
+        someone's wrists on the arm of the person beside them (``zidane.jpg``), whose face
+        is then below the first one's shoulders and within their wrists."""
         px, vis = other.landmarks.pixels, other.landmarks.visibility
         nose, size = person.landmarks.pixels[0], _size(other.head)
-        if nose[1] <= max(px[11][1], px[12][1]) or _size(person.head) > self.s.larger * size:
+        shoulders = (px[11][1] + px[12][1]) / 2
+        if nose[1] <= shoulders or _size(person.head) > self.s.larger * size:
             return False
         seen = px[vis >= self.s.min_visibility]
-        x0, y0, x1, y1 = _bounds(seen if len(seen) else px)
+        low = max(float(seen[:, 1].max()) if len(seen) else 0.0, other.box[3])
         pad = self.s.outline * size
-        return _inside(nose, (x0 - pad, y0 - pad, x1 + pad, y1 + pad))
+        return _inside(nose, (other.box[0] - pad, shoulders, other.box[2] + pad, low + pad))
 
     def _refined(self, rgb: np.ndarray, person: Person, hide: list[Box]) -> Person:
         """Someone found where they were not looked for, looked at again on a crop around
