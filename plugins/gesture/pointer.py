@@ -48,11 +48,11 @@ class PointingConfig:
 
 # a camera's bodies (MediaPipe Pose): filter, hysteresis, dwell, anchor and steady hold chosen
 # by benchmarks/pointing.py on its dev split with the pose model's measured keypoint jitter in
-# image mode (the camera side's default pose_mode), its frame-to-frame correlation as measured;
-# no steady hold (`hold` in the config gives one): on that dev table it selected fewer cells
+# image mode (the camera side's default pose_mode), its frame-to-frame correlation as measured
 CAMERA_POINTING = PointingConfig(
-    filter=OneEuroParams(min_cutoff=0.1, beta=0.5, d_cutoff=1.0, median=1), hysteresis=0.3,
-    dwell=1.0, anchor=OneEuroParams(min_cutoff=0.1, beta=0.0, d_cutoff=1.0, median=5))
+    filter=OneEuroParams(min_cutoff=0.1, beta=0.5, d_cutoff=1.0, median=5), hysteresis=0.3,
+    dwell=1.5, anchor=OneEuroParams(min_cutoff=0.1, beta=0.0, d_cutoff=1.0, median=5),
+    hold=HoldParams(drift=0.5, threshold=8.0, settle=20))
 
 
 @dataclass(frozen=True)
