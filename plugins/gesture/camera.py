@@ -3,7 +3,10 @@
 Each analysed frame: find the people and their poses (:mod:`.finder`), keep each one's id
 from frame to frame by the overlap of their head-and-trunk boxes (the camera plugins' shared
 :class:`~rosa.plugins.vision.tracker.Tracker`), and make each one a ``Body``
-(:mod:`.bodies`) stamped with the frame's time on the workstation clock.
+(:mod:`.bodies`) stamped with the frame's time on the workstation clock.  Not everyone is
+analysed on every frame (:mod:`.schedule`): the user (the signed-in person's body, which the
+plugin hands in, :meth:`CameraSource.focus`) gets Pose and hands on every frame, each
+bystander Pose on every few frames, so a bystander's ``Body`` comes on those frames only.
 
 Frames are read as the face plugin reads them (:mod:`rosa.plugins.vision`).  On the wall
 clock a :class:`~rosa.plugins.vision.worker.FrameWorker` thread reads and analyses them,
@@ -35,6 +38,7 @@ from .bodies import to_body
 from .finder import Finder, FinderSettings, Person
 from .models import Box
 from .placement import Intrinsics
+from .schedule import Schedule
 
 KEEP = 64                  # bodies waiting for the loop, at most (the oldest go first)
 
@@ -49,8 +53,10 @@ class CameraSettings:
     forget_after: float = 1.0          # seconds a person may go unseen and keep their id
     min_iou: float = 0.3               # boxes overlapping this much are one person ...
     max_shift: float = 0.5             # ... or whose centres moved at most this many box widths
-    pose_mode: str = "video"           # Pose per tracked person ("video", chosen on dev) or per frame
+    pose_mode: str = "image"           # Pose on each frame afresh ("image", chosen on dev) or per person
     faces: bool = True                 # search by the face plugin's boxes when it reads this source
+    bystanders: int = 3                # a bystander's Pose on every this many frames (1: every frame)
+    bystander_hands: bool = False      # the hand model on bystanders' hands too
     finder: FinderSettings = field(default_factory=FinderSettings)
 
 
@@ -86,6 +92,10 @@ class PoseBodies:
         self.tracker = Tracker(settings.forget_after, settings.min_iou, settings.max_shift)
         self.last_search = -float("inf")
         self.faces = FaceBoxes()
+        self.schedule = Schedule(settings.bystanders, settings.bystander_hands,
+                                 seen=settings.finder.min_visibility,
+                                 wait=min(0.5, settings.forget_after / 2))
+        self.session: int | None = None        # the signed-in person's body, set from the loop
 
     def camera(self, frame: np.ndarray) -> Intrinsics:
         if self.intrinsics is not None:
@@ -104,12 +114,19 @@ class PoseBodies:
         if search:
             self.last_search = t
         faces = self.faces.near(t, self.s.finder.discover) if search and self.s.faces else None
-        people = self.finder.find(frame, known, search, [track.id for track in tracks], faces)
+        self.schedule.choose(self.tracker.tracks, self.session)    # the session may have changed
+        due = self.schedule.due({track.id: track.reading for track in tracks}, t)
+        people = self.finder.find(frame, known, search, [track.id for track in tracks], faces,
+                                  [track.id in due for track in tracks], hands=False)
         seen, _ = self.tracker.update(people, t)
         self.finder.forget(set(self.tracker.tracks))
+        self.schedule.choose(self.tracker.tracks, self.session)    # among this frame's tracks
+        people = [self.finder.with_hands(frame, p) if self.schedule.gets_hands(track.id) else p
+                  for track, p in zip(seen, people)]
         camera = self.camera(frame)
         bodies = []
         for track, person in zip(seen, people):
+            track.reading = person                 # with its hands, for the frame after
             body = to_body(person, track.id, t, camera, depth, self.s.finder.min_visibility)
             if body is not None:
                 bodies.append(body)
@@ -175,6 +192,11 @@ class CameraSource:
             out = list(self.ready)
             self.ready.clear()
         return out
+
+    def focus(self, session_body: int | None) -> None:
+        """The signed-in person's body (None or negative: nobody): the one analysed fully on
+        every frame (:mod:`.schedule`); set on the loop, read on the camera thread."""
+        self.pipeline.session = session_body if session_body is not None and session_body >= 0 else None
 
     def see_face(self, face: Face) -> None:
         """A face the face plugin found: kept to search by when it reads this very source

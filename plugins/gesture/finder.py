@@ -9,9 +9,12 @@ is looked for on a crop of their own:
    (``discover`` seconds, and on every frame while nobody is known) a search adds each face
    the face detector finds that is none of theirs, and looks over the whole frame for
    someone whose face the detector misses (in profile, turned away): the frame, and each
-   end of it.  So someone new is seen within ``discover`` seconds, and a frame between
-   searches costs one pose per person.  The faces may come from the face plugin instead
-   (``faces``: its boxes on the same frames), which saves running a detector twice.
+   end of it, all three while nobody is known, else one a search, in turn (each is a Pose
+   run, and at a few frames a second a search every ``discover`` seconds is every other
+   frame).  So someone new is seen within ``discover`` seconds by their face, within three
+   times that without one, and a frame between searches costs one pose per person.  The
+   faces may come from the face plugin instead (``faces``: its boxes on the same frames),
+   which saves running a detector twice.
 2. **The crop**: around the head, three and a half head sizes to either side (an arm
    stretched out) and from one and a half above to six below.
 3. **The others hidden**: every other person's head is blacked out in that crop.  Pose's own
@@ -22,12 +25,18 @@ is looked for on a crop of their own:
    hidden too, and the first crop is looked at again.  In a whole-frame search only someone
    new counts.  A body whose nose lies in the box of someone with a larger head is part of
    theirs (with a missed person's head hidden, Pose can take their trunk for a small person)
-   and is dropped.
+   and is dropped; so is someone found where nobody was looked for whose nose lies on a
+   known person's body below their shoulders (within ``outline`` head sizes beside their
+   head-and-trunk box): with every head hidden, a search's Pose takes a coat or a sleeve for a small
+   person of its own.  Known
+   here includes those not looked for on this frame (:mod:`.schedule`), by their last pose,
+   so that such a find is never taken for someone new next to a bystander.
 5. **Hands**: for each wrist seen, MediaPipe Hands runs on a square around the hand (sized
    from the forearm and the knuckles Pose gives), and a hand whose wrist is not at Pose's
    wrist is someone else's.  A hand the model is sure is of the other side means Pose put
    this wrist on someone else's hand: the arm's wrist and hand are left out.  An arm hanging
-   by the body points at nothing, and its hand is not looked at.
+   by the body points at nothing, and its hand is not looked at.  The camera side runs this
+   for the user alone (:meth:`Finder.with_hands`, :mod:`.schedule`).
 
 With a ``tracked`` model maker (Pose's video mode) each person known by a key (their track
 id) is looked for with a Pose instance of their own, on a crop kept where it was while their
@@ -73,6 +82,10 @@ class FinderSettings:
     handedness: float = 0.8          # a hand model this sure the hand is the other side's
     steady: float = 0.25             # a tracked crop stays while the head moves under this many
                                      # head sizes (and its size under this share) from its own
+    outline: float = 1.0             # a nose below someone's shoulders and within this many of
+                                     # their head sizes beside their head-and-trunk box is on
+                                     # their body
+    larger: float = 1.25             # ... unless its head is this much larger than theirs
 
 
 @dataclass(frozen=True)
@@ -135,6 +148,7 @@ class Finder:
         self.heads, self.pose, self.hands, self.s = heads, pose, hands, settings
         self.tracked = tracked
         self.own: dict[int, tuple[PoseModel, Box, Box]] = {}    # key: model, head, crop
+        self.turn = 0                                            # the next search's tile
 
     def _crop(self, key: int | None, head: Box) -> tuple[Box, PoseModel | None]:
         """Where to look for the person known by ``key`` under ``head``, and with which model:
@@ -185,17 +199,31 @@ class Finder:
         return out
 
     def find(self, rgb: np.ndarray, known: list[Person], search: bool,
-             keys: list[int] | None = None, faces: list[Box] | None = None) -> list[Person]:
+             keys: list[int] | None = None, faces: list[Box] | None = None,
+             look: list[bool] | None = None, hands: bool = True) -> list[Person]:
         """The people in ``rgb``: those ``known`` from the frame before (by ``keys``, their
         track ids, for the tracked models) and, with ``search``, new faces and a search of the
         whole frame.  ``faces``: the face boxes to search by (the face plugin's), instead of
-        running the face detector."""
+        running the face detector.  ``look``: which of the ``known`` are looked for on this
+        frame (:mod:`.schedule`; default all); the others are left out of what is found, but
+        their heads are still hidden from everyone else's crop, and a body over their last
+        box is taken for them, not for someone new.  ``hands``: run the hand model on
+        everyone found (else :meth:`with_hands` does it for whom it is wanted)."""
         looks: list[tuple[Box, Box]] = []                       # (head, crop)
         models: list[PoseModel | None] = []
+        wanted: list[bool] = []
+        skipped: list[Person] = []
         for i, k in enumerate(known[:self.s.max_people]):
+            if look is not None and not look[i]:
+                looks.append((k.head, self.region(k.head)))
+                models.append(None)
+                wanted.append(False)
+                skipped.append(k)
+                continue
             crop, model = self._crop(keys[i] if keys is not None else None, k.head)
             looks.append((k.head, crop))
             models.append(model)
+            wanted.append(True)
         for face in (self.heads.heads(rgb) if faces is None else faces) if search else []:
             centre = np.array([(face[0] + face[2]) / 2, (face[1] + face[3]) / 2])
             if any(_inside(centre, _scaled(h, 1.5)) or iou(face, h) > 0.2 for h, _ in looks):
@@ -203,51 +231,80 @@ class Finder:
             if len(looks) < self.s.max_people:
                 looks.append((face, self.region(face)))
                 models.append(None)
+                wanted.append(True)
         found: list[Person] = []
         heads = [h for h, _ in looks]
-        missed = [i for i in range(len(looks)) if not self._look_for(rgb, i, looks, found, models[i])]
+        missed = [i for i in range(len(looks))
+                  if wanted[i] and not self._look_for(rgb, i, looks, found, models[i], skipped)]
         if search:
             before = len(found)
-            for tile in self.tiles(rgb.shape[1], rgb.shape[0]):
-                if len(found) >= self.s.max_people:
+            tiles = self.tiles(rgb.shape[1], rgb.shape[0])
+            if known:                        # one tile a search, in turn (each is a Pose run)
+                tiles, self.turn = [tiles[self.turn % len(tiles)]], self.turn + 1
+            for tile in tiles:
+                if len(found) + len(skipped) >= self.s.max_people:
                     break
                 hide = heads + [p.head for p in found]
                 person = self._look(rgb, tile, hide)
-                if person is not None and self._new(person, heads, found):
+                if person is not None and self._new(person, heads, found + skipped):
                     found.append(self._refined(rgb, person, hide))
             if len(found) > before:          # with them hidden, those missed may show
                 for i in missed:
-                    self._look_for(rgb, i, looks, found, models[i])
-                found = _distinct(found)
-        if self.hands is not None:
-            found = [self._with_hands(rgb, p) for p in found]
+                    self._look_for(rgb, i, looks, found, models[i], skipped)
+                found = _distinct(found, skipped)
+        if hands and self.hands is not None:
+            found = [self.with_hands(rgb, p) for p in found]
         return found
 
     def _look_for(self, rgb: np.ndarray, i: int, looks: list[tuple[Box, Box]],
-                  found: list[Person], model: PoseModel | None = None) -> bool:
+                  found: list[Person], model: PoseModel | None = None,
+                  skipped: list[Person] | None = None) -> bool:
         """Look for the person of ``looks[i]`` (head, crop), the other heads hidden, with
         ``model`` (their own) or the static one; add them to ``found`` and say whether they
-        were there.  Someone else found there is added too, and the crop looked at again with
-        them hidden."""
+        were there.  Someone else found there (none of ``found`` nor of the ``skipped``, those
+        not looked for on this frame) is added too, and the crop looked at again with them
+        hidden."""
         head, crop = looks[i]
         heads = [h for h, _ in looks]
         hide = [h for j, h in enumerate(heads) if j != i] + [p.head for p in found]
         person = self._look(rgb, crop, hide, model)
-        if person is not None and not _near(person, head) and self._new(person, heads, found):
+        if (person is not None and not _near(person, head)
+                and self._new(person, heads, found + (skipped or []))):
             found.append(self._refined(rgb, person, hide))
             person = self._look(rgb, crop, [*hide, found[-1].head], model)
-        if person is not None and _near(person, head) and self._new(person, [], found):
+        if person is not None and _near(person, head) and self._new(person, [], found, body=False):
             found.append(person)
             return True
         return False
 
-    @staticmethod
-    def _new(person: Person, heads: list[Box], found: list[Person]) -> bool:
+    def _new(self, person: Person, heads: list[Box], found: list[Person], body: bool = True) -> bool:
         """Whether ``person`` is none of the ``heads`` looked for nor anyone ``found``: not
-        their head, nor a body with its head in theirs (a found body whose head was hidden)."""
+        their head, nor a body with its head in theirs (a found body whose head was hidden),
+        nor (``body``: someone found where they were not looked for) a body on theirs
+        (:meth:`on_body`)."""
         nose = person.landmarks.pixels[0]
         return not any(_near(person, h) for h in heads) and not any(
-            iou(person.box, p.box) > 0.3 or _inside(nose, p.box) for p in found)
+            iou(person.box, p.box) > 0.3 or _inside(nose, p.box) or (body and self.on_body(person, p))
+            for p in found)
+
+    def on_body(self, person: Person, other: Person) -> bool:
+        """Whether ``person``'s nose lies on ``other``'s body below their shoulders: within
+        ``outline`` of ``other``'s head sizes to either side of their head-and-trunk box,
+        down to their lowest point seen, and ``person``'s head not ``larger`` times theirs
+        (someone nearer, in front).  With ``other``'s head hidden, Pose takes their coat or
+        sleeve for a small person just outside that box (``benchmarks/pose.py``'s three
+        people gave such bodies ids of their own).  Not their arms' reach: Pose can put
+        someone's wrists on the arm of the person beside them (``zidane.jpg``), whose face
+        is then below the first one's shoulders and within their wrists."""
+        px, vis = other.landmarks.pixels, other.landmarks.visibility
+        nose, size = person.landmarks.pixels[0], _size(other.head)
+        shoulders = (px[11][1] + px[12][1]) / 2
+        if nose[1] <= shoulders or _size(person.head) > self.s.larger * size:
+            return False
+        seen = px[vis >= self.s.min_visibility]
+        low = max(float(seen[:, 1].max()) if len(seen) else 0.0, other.box[3])
+        pad = self.s.outline * size
+        return _inside(nose, (other.box[0] - pad, shoulders, other.box[2] + pad, low + pad))
 
     def _refined(self, rgb: np.ndarray, person: Person, hide: list[Box]) -> Person:
         """Someone found where they were not looked for, looked at again on a crop around
@@ -277,8 +334,11 @@ class Finder:
         trunk = pixels[[i for i in (11, 12, 23, 24) if vis[i] >= need]]
         return Person(Landmarks(pixels, lm.world, vis), head, _union(head, _bounds(trunk)))
 
-    def _with_hands(self, rgb: np.ndarray, person: Person) -> Person:
-        assert self.hands is not None
+    def with_hands(self, rgb: np.ndarray, person: Person) -> Person:
+        """``person`` with the hand model's hands (as :meth:`find` gives them with ``hands``);
+        as it is without a hand model."""
+        if self.hands is None:
+            return person
         px, vis = person.landmarks.pixels, person.landmarks.visibility
         hands = {}
         for side, (elbow, wrist, knuckle) in HAND_SIDES.items():
@@ -316,15 +376,16 @@ class Finder:
         return Person(lm, person.head, person.box, hands)
 
 
-def _distinct(found: list[Person]) -> list[Person]:
-    """``found`` without the bodies that are part of another: a person whose nose is in the
-    box of someone with a larger head.  When someone is missed on their own crop, the search
-    hides their head and Pose may take their trunk for a small person of its own; once the
-    missed one is found again, that one is dropped (``zidane.jpg`` under sensor noise gave the
-    man on the right a second, small body on his chest)."""
+def _distinct(found: list[Person], skipped: list[Person] | None = None) -> list[Person]:
+    """``found`` without the bodies that are part of another (of ``found``, or of the
+    ``skipped``, not looked for on this frame, by their last box): a person whose nose is in
+    the box of someone with a larger head.  When someone is missed on their own crop, the
+    search hides their head and Pose may take their trunk for a small person of its own; once
+    the missed one is found again, that one is dropped (``zidane.jpg`` under sensor noise gave
+    the man on the right a second, small body on his chest)."""
     return [p for p in found if not any(
         q is not p and _size(q.head) > _size(p.head) and _inside(p.landmarks.pixels[0], q.box)
-        for q in found)]
+        for q in found + (skipped or []))]
 
 
 def hanging(pixels: np.ndarray, visibility: np.ndarray, side: str, seen: float) -> bool:
