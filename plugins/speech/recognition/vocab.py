@@ -38,6 +38,32 @@ VARIANTS = Path(__file__).with_name("variants.yaml")
 MORE_PHONES: dict[str, list[str]] = yaml.safe_load(VARIANTS.read_text(encoding="utf-8"))
 
 
+# How other accents say the vowels and consonants of a wake phrase: "hey" as "hi", the "o"
+# of "rosa" open, its "s" voiceless, its last vowel open.  The wake phrase gets each change
+# on its own and all of them at once as further pronunciations, so that it wakes for voices
+# unlike those it was tried on; command words keep theirs (a letter's name must stay apart).
+ACCENTS: tuple[tuple[str, str], ...] = (("EY", "AY"), ("OW", "AO"), ("Z", "S"), ("AH$", "AA"))
+
+
+def accented(phones: str) -> list[str]:
+    """``phones`` and its :data:`ACCENTS` variants, each once."""
+    def change(ps: list[str], rule: tuple[str, str]) -> list[str]:
+        old, new = rule
+        if old.endswith("$"):
+            return ps[:-1] + [new] if ps and ps[-1] == old[:-1] else ps
+        return [new if q == old else q for q in ps]
+
+    base = phones.split()
+    out = [base]
+    for rule in ACCENTS:
+        out.append(change(base, rule))
+    every = base
+    for rule in ACCENTS:
+        every = change(every, rule)
+    out.append(every)
+    return list(dict.fromkeys(" ".join(ps) for ps in out))
+
+
 _GLIDES = ("R", "Y")
 _VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
 
@@ -142,7 +168,7 @@ def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | No
     # everything the files are made from, so that a change to the pronunciations here (not
     # only to the domain file) writes them anew; the last figure counts changes to the code
     said = [letter_phones(x) for x in letters], sorted(MORE_PHONES.items())
-    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|{said}|6"
+    text = f"{domain.digest}|{''.join(letters)}|{wake}|{LM_SENTENCES}|{LM_DISCOUNT}|{said}|{ACCENTS}|7"
     key = hashlib.sha256(text.encode()).hexdigest()[:16]
     folder = (cache or Path(tempfile.gettempdir()) / "rosa-speech") / key
     words = domain.vocabulary() | set(wake.split() if wake else ())
@@ -154,7 +180,10 @@ def build(domain: Domain, letters: list[str], wake: str | None, cache: Path | No
     tmp = folder / f"tmp-{random.getrandbits(32):08x}"
     tmp.mkdir()
     try:
-        write_dict(pronunciations(words, letters, domain, where), tmp / "domain.dict")
+        entries = pronunciations(words, letters, domain, where)
+        for w in set(wake.split() if wake else ()) - set(letters):
+            entries[w] = list(dict.fromkeys(v for p in entries[w] for v in accented(p)))
+        write_dict(entries, tmp / "domain.dict")
         (tmp / "domain.jsgf").write_text(domain.jsgf(letters), encoding="utf-8")
         arpa(lm_corpus(domain, letters, wake), tmp / "domain.arpa")
         for name in ("domain.dict", "domain.jsgf", "domain.arpa"):   # atomic: another run may race
