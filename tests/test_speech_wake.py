@@ -12,14 +12,14 @@ pytest.importorskip("pocketsphinx")
 if shutil.which("espeak-ng") is None:
     pytest.skip("espeak-ng is not installed", allow_module_level=True)
 
-from rosa.plugins.speech.listening.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.config import merged  # noqa: E402
 from rosa.plugins.speech.domain import load_domain  # noqa: E402
-from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
+from rosa.plugins.speech.listening.audio import FRAME_S, frames_of  # noqa: E402
 from rosa.plugins.speech.pipeline import assemble  # noqa: E402
+from rosa.plugins.speech.recognition.vocab import accented  # noqa: E402
 from rosa.plugins.speech.testaudio import silence, speak  # noqa: E402
 from rosa.plugins.speech.tts import MicGate  # noqa: E402
-from rosa.plugins.speech.recognition.vocab import accented  # noqa: E402
+from rosa.plugins.speech.understanding import train as nlu_train  # noqa: E402
 
 TABLE = sorted(set("ABCRSTEMOPU"))
 
