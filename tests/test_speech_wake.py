@@ -44,7 +44,9 @@ def wakes(tmp_path, takes: list[tuple[str, str, int]]) -> list[bool]:
 
 def test_the_wake_phrase_has_the_pronunciations_of_other_accents():
     assert "HH AY" in accented("HH EY")
-    assert {"R OW Z AH", "R OW S AH", "R AO Z AH"} <= set(accented("R OW Z AH"))
+    assert {"R OW Z AH", "R AO Z AH", "R OW Z AA", "R AO Z AA"} <= set(accented("R OW Z AH"))
+    # not its "s" voiceless: "hi" and "rosa" so said woke to a licence text read aloud
+    assert "R OW S AH" not in accented("R OW Z AH")
 
 
 @pytest.mark.slow

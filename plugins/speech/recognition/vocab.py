@@ -38,11 +38,12 @@ VARIANTS = Path(__file__).with_name("variants.yaml")
 MORE_PHONES: dict[str, list[str]] = yaml.safe_load(VARIANTS.read_text(encoding="utf-8"))
 
 
-# How other accents say the vowels and consonants of a wake phrase: "hey" as "hi", the "o"
-# of "rosa" open, its "s" voiceless, its last vowel open.  The wake phrase gets each change
-# on its own and all of them at once as further pronunciations, so that it wakes for voices
-# unlike those it was tried on; command words keep theirs (a letter's name must stay apart).
-ACCENTS: tuple[tuple[str, str], ...] = (("EY", "AY"), ("OW", "AO"), ("Z", "S"), ("AH$", "AA"))
+# How other accents say the vowels of a wake phrase: "hey" as "hi", the "o" of "rosa" open,
+# its last vowel open.  The wake phrase gets each change on its own and all of them at once
+# as further pronunciations, so that it wakes for voices unlike those it was tried on; command
+# words keep theirs (a letter's name must stay apart).  Not a voiceless "s" (Z as S): with
+# "hey" as "hi" it made "you may otherwise" read aloud a wake phrase.
+ACCENTS: tuple[tuple[str, str], ...] = (("EY", "AY"), ("OW", "AO"), ("AH$", "AA"))
 
 
 def accented(phones: str) -> list[str]:
