@@ -16,26 +16,11 @@ from helpers import engine_for, step, write
 
 cv2 = pytest.importorskip("cv2")
 
+from numbered_video import number, write_video  # noqa: E402
 from rosa.engine import PluginContext, hookimpl  # noqa: E402
 from rosa.plugins.vision import sources as vision_sources  # noqa: E402
 from rosa.plugins.vision.shared import SharedFrames, open_shared  # noqa: E402
 from rosa.plugins.vision.sources import SourceSpec, parse_source  # noqa: E402
-
-
-def shade(k: int) -> np.ndarray:
-    return np.full((48, 64, 3), 10 * k, np.uint8)
-
-
-def number(frame: np.ndarray) -> int:
-    return round(float(frame.mean()) / 10)
-
-
-def write_video(path: Path, frames: int, fps: float = 10.0) -> Path:
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, (64, 48))
-    for k in range(frames):
-        writer.write(shade(k))
-    writer.release()
-    return path
 
 
 class Watcher:

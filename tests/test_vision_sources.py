@@ -13,6 +13,7 @@ import pytest
 
 cv2 = pytest.importorskip("cv2")
 
+from numbered_video import number, shade, write_video  # noqa: E402
 from rosa.plugins.vision.sources import (  # noqa: E402
     SourceError,
     SourceSpec,
@@ -20,23 +21,6 @@ from rosa.plugins.vision.sources import (  # noqa: E402
     parse_source,
 )
 from rosa.plugins.vision.worker import FrameWorker  # noqa: E402
-
-
-def shade(k: int) -> np.ndarray:
-    """A frame whose grey level says its number (JPEG in a video keeps it within a few)."""
-    return np.full((48, 64, 3), 10 * k, np.uint8)
-
-
-def number(frame: np.ndarray) -> int:
-    return round(float(frame.mean()) / 10)
-
-
-def write_video(path: Path, frames: int, fps: float = 10.0) -> Path:
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, (64, 48))
-    for k in range(frames):
-        writer.write(shade(k))
-    writer.release()
-    return path
 
 
 def test_a_video_gives_the_frame_shown_at_each_time(tmp_path):
