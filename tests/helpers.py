@@ -20,6 +20,19 @@ def write(folder: Path, name: str, text: str) -> Path:
     return path
 
 
+def write_alive_chart(folder: Path, name: str = "c.yaml") -> Path:
+    """A statechart that only moves from ``a`` to ``b`` after 0.1 s: a workstation needs one,
+    and a test of a plugin needs nothing more from it."""
+    return write(folder, name, """
+        statechart: alive
+        initial: a
+        states:
+          a:
+            after: {0.1s: b}
+          b: {}
+        """)
+
+
 def engine_for(path: Path) -> tuple[Engine, Recorder, SimClock]:
     clock = SimClock()
     loaded = load_workstation(path, clock)

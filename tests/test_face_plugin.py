@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers import engine_for, step, write
+from helpers import engine_for, step, write, write_alive_chart
 from rosa.engine.clock import WallClock
 from rosa.engine.loop import Engine
 from rosa.engine.messages import EXPRESSIONS, FaceGallery
@@ -193,14 +193,7 @@ def test_a_missing_video_fails_the_plugin_with_one_sentence_and_the_workstation_
 
 
 def test_a_missing_camera_fails_the_plugin_with_one_sentence_and_the_workstation_goes_on(tmp_path, scripted):
-    write(tmp_path, "c.yaml", """
-        statechart: alive
-        initial: a
-        states:
-          a:
-            after: {0.1s: b}
-          b: {}
-        """)
+    write_alive_chart(tmp_path)
     ws = write(tmp_path, "ws.yaml", """
         workstation: ws
         plugins:

@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 import pytest
-from helpers import REPO, engine_for, step, write
+from helpers import REPO, engine_for, step, write, write_alive_chart
 from rosa.engine.clock import WallClock
 from rosa.engine.loop import Engine
 from rosa.engine.messages import KINECT_JOINTS
@@ -139,14 +139,7 @@ def test_a_webcam_calibration_with_a_pixel_noted_wrong_is_refused_naming_it():
 # -- sources -----------------------------------------------------------------------------------
 
 def gesture_workstation(tmp_path, config: str):
-    write(tmp_path, "c.yaml", """
-        statechart: alive
-        initial: a
-        states:
-          a:
-            after: {0.1s: b}
-          b: {}
-        """)
+    write_alive_chart(tmp_path)
     return write(tmp_path, "ws.yaml", f"""
         workstation: ws
         plugins:
