@@ -110,6 +110,9 @@ CAMERA_DWELLS = (1.0, 1.5, 2.0, 2.5, 3.0)
 CAMERA_HOLDS = [HoldParams(drift=d, threshold=h, settle=n) for d, h, n
                 in itertools.product((0.5, 1.0), (5.0, 8.0, 12.0), (4, 10, 20))]
 CAMERA_CERTAINTIES = (None, 1.5, 2.0, 3.0)
+# the samples a hold has before the laser dot shows its mean (None: its settle, when the
+# cells may be certain), chosen last (choose_camera)
+CAMERA_SHOWS = (2, 4, 8, 12, None)
 
 
 @dataclass(frozen=True)
@@ -448,29 +451,44 @@ def dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float]:
     return float(np.median(d)), float(np.percentile(d, 95))
 
 
+def held_dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float, float]:
+    """How far the shown point (the laser dot) is from where the arm points without the
+    tracker's jitter while the hand holds still, from each arrival to the end of its hold
+    (cm: mean, p95, and the mean's standard error with each hold's mean as one sample)."""
+    hit, _ = hit_plane(*ray(method, "Right", lanes.true, lanes.true_hands))    # type: ignore[misc]
+    hold = int(round(lanes.hold * lanes.rate))
+    frames = np.array([np.arange(a, min(a + hold, lanes.frames)) for a in lanes.arrivals[1:]])
+    # (holds, frames, lanes)
+    d = np.linalg.norm(tr.xy[frames] * GRID.cell - hit[frames][..., :2], axis=-1) * 100
+    per = d.mean(axis=1).ravel()
+    return float(d.mean()), float(np.percentile(d, 95)), float(per.std(ddof=1) / math.sqrt(per.size))
+
+
 NOWHERE = (-10**6, -10**6)      # the cell sequence's mark for "no cell shown"
 
 
 def shown_cells(lanes: Lanes, tr: Track, margin: float, certainty: float | None
-                ) -> tuple[np.ndarray, np.ndarray | None]:
+                ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]:
     """The cell shown on each frame, (frames, lanes, 2) (NOWHERE: none), and with
-    ``certainty`` since when the dwell counts on it, (frames, lanes)."""
+    ``certainty`` since when the dwell counts on it and whether it is sure, (frames, lanes)."""
     seq = np.empty(tr.xy.shape, dtype=int)
     if certainty is None or tr.mean is None:
         cells = Cells(margin)
         for k in range(lanes.frames):
             seq[k] = cells(tr.xy[k])
-        return seq, None
+        return seq, None, None
     assert tr.stderr is not None and tr.start is not None and tr.held is not None
     certain, since = CertainCells(margin, certainty), np.empty(tr.xy.shape[:-1])
+    sure = np.empty(tr.xy.shape[:-1], dtype=bool)
     for k in range(lanes.frames):
-        cell, shown, since[k] = certain(tr.mean[k], tr.stderr[k], tr.start[k], tr.held[k], k * lanes.dt)
+        cell, shown, sure[k], since[k] = certain(tr.mean[k], tr.stderr[k], tr.start[k], tr.held[k],
+                                                 k * lanes.dt)
         seq[k] = np.where(shown[..., None], cell, NOWHERE)
-    return seq, since
+    return seq, since, sure
 
 
 def score_table(lanes: Lanes, tr: Track, margin: float, dwell: float, certainty: float | None = None) -> dict:
-    seq, since = shown_cells(lanes, tr, margin, certainty)
+    seq, since, sure = shown_cells(lanes, tr, margin, certainty)
     dt = lanes.dt
     move, hold, two = (int(round(v * lanes.rate)) for v in (MOVE, lanes.hold, 2.0))
     ok, wrong, times, changes, changed_trials, trials = 0, 0, [], 0, 0, 0
@@ -480,7 +498,8 @@ def score_table(lanes: Lanes, tr: Track, margin: float, dwell: float, certainty:
             cell = (int(seq[k, lane, 0]), int(seq[k, lane, 1]))
             if cell == NOWHERE:
                 d(None, k * dt)
-            elif d(cell, k * dt, None if since is None else float(since[k, lane]))[1]:
+            elif d(cell, k * dt, None if since is None else float(since[k, lane]),
+                   True if sure is None else bool(sure[k, lane]))[1]:
                 selected[k] = cell
         for i, target in enumerate(targets):
             trials += 1
@@ -509,6 +528,7 @@ def run_table(lanes: Lanes, method: str, params: OneEuroParams | None, margin: f
     out = score_table(lanes, tr, margin, dwell, certainty)
     if lanes.true is not None and lanes.rate != RATE:       # the camera's rows: the dot too
         out["dot"] = dot_error(lanes, method, tr)
+        out["held dot"] = held_dot_error(lanes, method, tr)
     return out
 
 
@@ -615,7 +635,20 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
             tr = table_cells(lanes, method, params, config.anchor, config.hold)
             dots[params] = dot_error(lanes, method, tr)
         config = replace(config, filter=min(dots, key=lambda f: dots[f]))
-    return {"config": config, "dev": best[2], "tried": tried, "unheld": unheld[1], "dots": dots}
+    shows = {}
+    if config.hold is not None:
+        hold = config.hold
+        for show in CAMERA_SHOWS:
+            tr = table_cells(lanes, method, config.filter, config.anchor, replace(hold, show=show))
+            shows[show] = held_dot_error(lanes, method, tr)
+        # the one-standard-error rule: the most samples whose dot is within a standard error
+        # of the closest's
+        best_mean, best_se = min((m, se) for m, _, se in shows.values())
+        show = max((s for s, (m, _, _) in shows.items() if m <= best_mean + best_se),
+                   key=lambda s: hold.settle if s is None else s)
+        config = replace(config, hold=replace(hold, show=show))
+    return {"config": config, "dev": best[2], "tried": tried, "unheld": unheld[1], "dots": dots,
+            "shows": shows}
 
 
 def measure_pose(quick: bool, chosen: dict, dwell: float) -> dict | str:
@@ -834,6 +867,12 @@ def pose_rows(r: dict) -> list[harness.Row]:
                                 "0.5 s after (median / p95)",
                                 f"dev {dv['dot'][0]:.1f} / {dv['dot'][1]:.1f}, test {t['dot'][0]:.1f} / "
                                 f"{t['dot'][1]:.1f} cm", "-", "info"))
+                if "held dot" in t:
+                    hv, ht = dv["held dot"], t["held dot"]
+                    out.append((f"{name}: laser dot's distance from where the arm points while the hand "
+                                "holds still (mean / p95)",
+                                f"dev {hv[0]:.2f} / {hv[1]:.2f}, test {ht[0]:.2f} / {ht[1]:.2f} cm",
+                                "-", "info"))
     for name in CAMERA_SIDES:
         dv, t = posed["table"][name, "dev"], posed["table"][name, "test"]
         sd, st = posed["dots"][name, "dev"], posed["dots"][name, "test"]
@@ -869,9 +908,13 @@ def camera_notes(r: dict) -> list[str]:
     dots = "; ".join(f"{filter_name(p)}: {m:.1f} / {q:.1f} cm" for p, (m, q) in cam["dots"].items())
     anchor = "none" if a is None else (f"running median of {a.median}, One Euro min_cutoff "
                                        f"{a.min_cutoff:g} Hz, beta {a.beta:g}")
+    def shown(v: int | None) -> str:
+        return "settle" if v is None else str(v)
+
+    shows = "; ".join(f"{shown(v)}: {m:.3f} ± {se:.3f} cm" for v, (m, _, se) in cam.get("shows", {}).items())
     hold = "none" if h is None else (f"CUSUM drift {h.drift:g}, threshold {h.threshold:g} noise deviations, "
                                      f"settle {h.settle} samples, noise from {h.memory} differences, "
-                                     f"clip {h.clip:g}")
+                                     f"clip {h.clip:g}, the dot on the mean from {shown(h.show)} samples")
     same = (CAMERA_POINTING.filter, CAMERA_POINTING.anchor, CAMERA_POINTING.hysteresis,
             CAMERA_POINTING.dwell, CAMERA_POINTING.hold, CAMERA_POINTING.certainty) == (
                 f, a, k.hysteresis, k.dwell, h, k.certainty)
@@ -892,7 +935,10 @@ def camera_notes(r: dict) -> list[str]:
         f"filter and anchor); certain cells {certain}; the One Euro filter alone chose hysteresis "
         f"{u.hysteresis:g}, dwell {u.dwell:g} s"
         + (f"; with certain cells the filter moves the dot alone, chosen by the dot's median distance on "
-           f"dev (median / p95: {dots})" if dots else ""),
+           f"dev (median / p95: {dots})" if dots else "")
+        + (f"; then the samples before the dot shows the hold's mean: the most within one standard error "
+           f"of the closest held dot on dev (its mean distance while the hand holds still: {shows})"
+           if shows else ""),
         "camera defaults (rosa.plugins.gesture.pointer.CAMERA_POINTING): "
         + ("the dev choice" if same else "NOT the dev choice: update them"),
     ]

@@ -17,6 +17,7 @@ from rosa.plugins.gesture.config import settings
 from rosa.plugins.gesture.hold import HoldParams
 from rosa.plugins.gesture.kinematic import Person, corrected_aim
 from rosa.plugins.gesture.pointer import Pointer, PointingConfig
+from rosa.plugins.gesture.spot import CertainCells, Dwell
 from rosa.plugins.scene.grid import Grid
 from rosa.plugins.scene.projector import frame_for
 
@@ -114,3 +115,51 @@ def test_certainty_without_the_steady_hold_is_refused_with_file_line_and_what_to
         """)
     with pytest.raises(ConfigError, match=r"ws.yaml:3: .*certainty needs the steady hold.*give hold"):
         load_workstation(ws, SimClock())
+
+
+def _hold_frames(cc: CertainCells, dwell: Dwell, frames: list[tuple], dt: float = 1 / RATE):
+    """(cell or None, sure, selected) a frame for (mean, stderr, start, held) frames."""
+    out = []
+    for k, (mean, se, start, held) in enumerate(frames):
+        cell, shown, sure, since = cc(np.array(mean, float), np.array([se, se]), np.array(start, float),
+                                      np.array(held), k * dt)
+        c = (int(cell[0]), int(cell[1])) if shown else None
+        out.append((c, bool(sure), dwell(c, k * dt, float(since) if shown else None, bool(sure))[1]))
+    return out
+
+
+def test_a_hold_started_again_on_the_same_cell_keeps_it_shown_and_selects_once_sure():
+    # a hold certain of (5, 5); its change test starts it again (the mean it began with was
+    # off by the move's last samples) while the new mean stays on the cell: the frame does
+    # not blink, the dwell is not cut, and the selection waits until the new hold is certain
+    first = [((5.1, 5.0), 0.05, 0.0, True)] * 10
+    again = [((5.3, 4.9), 0.4, 0.7, False)] * 15 + [((5.2, 5.0), 0.08, 0.7, True)] * 3
+    seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(1.0), first + again)
+    assert [c for c, _, _ in seen] == [(5, 5)] * len(seen)
+    assert [k for k, (_, _, sel) in enumerate(seen) if sel] == [25]     # the first sure frame after 1 s
+    assert not any(sure for _, sure, _ in seen[10:25])
+
+
+def test_a_hold_started_again_away_from_the_cell_hides_it_and_a_certain_neighbour_takes_over():
+    first = [((5.0, 5.0), 0.05, 0.0, True)] * 5
+    away = [((6.2, 5.0), 0.5, 0.4, False)] * 3                 # beyond the cell's reach: hidden
+    seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(2.0), first + away)
+    assert [c for c, _, _ in seen] == [(5, 5)] * 5 + [None] * 3
+    # within reach but the new hold certain of the neighbour: the neighbour, from its hold's start
+    near = [((5.75, 5.0), 0.5, 0.4, False)] * 3 + [((5.75, 5.0), 0.01, 0.4, True)]
+    cc, dwell = CertainCells(0.3, 2.0), Dwell(2.0)
+    seen = _hold_frames(cc, dwell, first + near)
+    assert [c for c, _, _ in seen] == [(5, 5)] * 8 + [(6, 5)]
+    assert not any(sel for _, _, sel in seen)
+
+
+def test_the_laser_dot_steadies_on_the_holds_mean_before_a_cell_may_be_certain():
+    config = PointingConfig(filter=None, hysteresis=0.3, dwell=2.0, hold=HoldParams(settle=20, show=4),
+                            certainty=2.0)
+    aims = pointing([(20, 12)], 3.0, seed=3, config=config)
+    points = np.array([a.point[:2] for a in aims]) / GRID.cell
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=-1)
+    # the raw point jumps by more than half a cell a frame; once the dot is the mean of 4
+    # samples and more it moves by a fraction of that, while no cell shows before 20 samples
+    assert np.median(steps[:3]) > 0.5 and steps[6:20].max() < np.median(steps[:3]) / 2
+    assert all(a.cell is None for a in aims[:19])

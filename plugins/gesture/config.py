@@ -25,7 +25,7 @@
         hysteresis: 0.4             # cells a spot must go past a cell's edge to leave it
         anchor: false               # or a filter like filter's: the shoulder smoothed on its
                                     # own moves the ray (a camera's whole-body shift)
-        hold: false                 # or {drift, threshold, settle, memory, clip, rho_memory,
+        hold: false                 # or {drift, threshold, settle, show, memory, clip, rho_memory,
                                     # max_rho}: the steady hold's mean while the point holds
                                     # still (hold.py; max_rho 0: frames taken as independent)
         certainty: false            # or z: with hold, a cell is shown (and dwelt on) only once the
@@ -68,6 +68,7 @@ FILTER = {"type": "object", "additionalProperties": False,
 HOLD = {"type": "object", "additionalProperties": False,
         "properties": {"drift": {"type": "number", "minimum": 0}, "threshold": POSITIVE, "clip": POSITIVE,
                        "settle": {"type": "integer", "minimum": 1},
+                       "show": {"type": "integer", "minimum": 1},
                        "memory": {"type": "integer", "minimum": 5},
                        "rho_memory": {"type": "integer", "minimum": 30},
                        "max_rho": {"type": "number", "minimum": 0, "exclusiveMaximum": 1}}}

@@ -10,8 +10,11 @@ on the samples' standardised residuals from the hold's mean: each adds ``residua
 drift`` and is floored at zero; past ``threshold`` the point has moved, and the hold starts
 again from the samples since that CUSUM last left zero (its estimate of when the move
 began), so a move is followed within a few samples and a small, slow drift is caught too.
-While a hold has fewer than ``settle`` samples (during a move, it restarts on every sample)
-the output is the moving path's (the One Euro filter's) value.
+While a hold has fewer than ``show`` samples (during a move, it restarts on every sample)
+the output is the moving path's (the One Euro filter's) value, and :meth:`SteadyHold.held`
+says whether it has ``settle`` (the samples before a cell may be certain of its mean): the
+mean of a few samples is already a steadier dot than the filter's, long before it is sure
+enough to choose a cube.
 
 The noise level is estimated online, per axis, from the median of the last ``memory``
 squared differences of successive samples: the median ignores the frames of a move, and it
@@ -61,7 +64,7 @@ class HoldParams:
     its alarm level, long-run deviations for correlated noise), ``settle`` and ``memory`` in
     samples (``rho_memory`` too: that of the correlation's estimate), ``clip`` in noise
     deviations, ``max_rho`` the largest correlation from one frame to the next taken from the
-    estimate."""
+    estimate, ``show`` the samples before the output is the hold's mean (None: ``settle``)."""
 
     drift: float = 0.5
     threshold: float = 8.0
@@ -70,6 +73,7 @@ class HoldParams:
     clip: float = 3.0
     rho_memory: int = 300
     max_rho: float = 0.9
+    show: int | None = None
 
 
 class SteadyHold:
@@ -192,8 +196,8 @@ class SteadyHold:
             self.total = self.total + mean + np.clip(residual, -p.clip * sd, p.clip * sd)
             self.n = self.n + 1
             self._cusum(x, z, t)
-        held = self.n >= p.settle
-        self.out = np.where(held[..., None], self.mean(), moving)
+        shown = self.n >= (p.settle if p.show is None else p.show)
+        self.out = np.where(shown[..., None], self.mean(), moving)
         return self.out.copy()
 
     def _cusum(self, x: np.ndarray, z: np.ndarray, t: float) -> None:

@@ -60,7 +60,7 @@ class PointingConfig:
 # chosen there as the one whose dot keeps closest to where the arm points during a move
 CAMERA_POINTING = PointingConfig(
     filter=OneEuroParams(min_cutoff=1.0, beta=4.0, d_cutoff=1.0, median=3), hysteresis=0.3,
-    dwell=3.0, anchor=None, hold=HoldParams(drift=0.5, threshold=12.0, settle=20), certainty=2.0)
+    dwell=3.0, anchor=None, hold=HoldParams(drift=0.5, threshold=12.0, settle=20, show=12), certainty=2.0)
 
 
 @dataclass(frozen=True)
@@ -130,16 +130,18 @@ class Pointer:
             return None
         return hit
 
-    def _cell(self, xy: np.ndarray, now: float) -> tuple[tuple[int, int] | None, float | None]:
-        """This frame's cell (None: none certain yet) and since when the dwell counts on it
-        (None: from now, if it is new)."""
+    def _cell(self, xy: np.ndarray, now: float) -> tuple[tuple[int, int] | None, float | None, bool]:
+        """This frame's cell (None: none certain yet), since when the dwell counts on it
+        (None: from now, if it is new) and whether it is sure (may be selected)."""
         if self.certain is None or self.hold is None:
             c = self.cells(np.asarray(self.grid.from_table(float(xy[0]), float(xy[1]))))
-            return (int(c[0]), int(c[1])), None
+            return (int(c[0]), int(c[1])), None, True
         h = self.hold
-        cell, shown, since = self.certain(h.mean() / self.grid.cell, h.stderr() / self.grid.cell,
-                                          h.start, h.held(), now)
-        return ((int(cell[0]), int(cell[1])), float(since)) if bool(shown) else (None, None)
+        cell, shown, sure, since = self.certain(h.mean() / self.grid.cell, h.stderr() / self.grid.cell,
+                                                h.start, h.held(), now)
+        if not bool(shown):
+            return None, None, False
+        return (int(cell[0]), int(cell[1])), float(since), bool(sure)
 
     def update(self, joints: Joints, states: Mapping[str, str], now: float,
                hands: Mapping[str, np.ndarray] | None = None, paused: bool = False) -> Aim | None:
@@ -165,9 +167,9 @@ class Pointer:
             xy = self.filter(xy, now)
         if self.hold is not None:
             xy = self.hold(raw, now, xy)
-        cell, since = self._cell(xy, now)
+        cell, since, sure = self._cell(xy, now)
         if paused:
             self.dwell.reset()
             return Aim(side, (float(xy[0]), float(xy[1]), 0.0), cell, 0.0, False)
-        progress, selected = self.dwell(cell, now, since)
+        progress, selected = self.dwell(cell, now, since, sure)
         return Aim(side, (float(xy[0]), float(xy[1]), 0.0), cell, progress, selected)

@@ -14,9 +14,11 @@ near a border for its first samples.  So the cell is shown only once the hold's 
 certain enough to lie in it: its confidence region (``z`` standard errors to either side)
 inside the cell widened by ``margin``, as :class:`Cells`' hysteresis widens it.  A cell once
 shown changes only when the region lies wholly outside that widened cell and inside the
-next one's (the mean, sure of it, has drifted on), or when the hold ends (the point moved:
-no cell until the next hold is certain).  Until then the laser-pointer dot alone follows
-the point.
+next one's (the mean, sure of it, has drifted on), or when the hold ends and the next
+one's mean leaves the widened cell (the point moved: no cell until the next hold is
+certain).  A next hold whose mean stays in the widened cell keeps it shown, and it is
+selectable again once that hold is certain of it.  Until a cell is shown the
+laser-pointer dot alone follows the point.
 
 :class:`Dwell` (Figure 5): the frame narrows while the spot stays on one cell, and after
 ``seconds`` on it the cell is selected, once; another cell starts it again.  It counts from
@@ -54,7 +56,16 @@ class Cells:
 
 
 class CertainCells:
-    """The cells a steady hold's mean is certain of, over ``(..., 2)`` points in grid units."""
+    """The cells a steady hold's mean is certain of, over ``(..., 2)`` points in grid units.
+
+    A hold that starts again while a cell is shown (its change test found that the mean it
+    began with was off: the samples at the end of the move that brought the hand there, or a
+    drift) keeps that cell shown while its new mean stays within the cell's reach (the cell
+    widened by the hysteresis), so that the frame does not blink off and on while the hand
+    holds still; but the cell is only *sure* again once the new hold is certain of it, and
+    until then the dwell cannot complete on it (:class:`Dwell`'s ``sure``).  A new mean
+    beyond the reach, or certain of another cell, hides or moves the cell as for a first
+    hold."""
 
     def __init__(self, margin: float, z: float) -> None:
         self.margin, self.z = margin, z
@@ -63,32 +74,41 @@ class CertainCells:
     def reset(self) -> None:
         self.cell: np.ndarray | None = None     # (..., 2) the cell shown, where shown
         self.shown = np.zeros(0, dtype=bool)    # (...)
-        self.start = np.zeros(0)                # (...) the start of the hold it was shown in
+        self.sure = np.zeros(0, dtype=bool)     # (...) shown and certain in the hold it is in
+        self.start = np.zeros(0)                # (...) the start of the hold it was last seen in
         self.since = np.zeros(0)                # (...) when the evidence for the cell began
 
     def __call__(self, mean: np.ndarray, stderr: np.ndarray, start: np.ndarray, held: np.ndarray,
-                 now: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The cell (integer grid point, ``(..., 2)``), whether it is shown (``(...)``) and
-        since when it is supported (the hold's start where it appeared in the hold, ``now``
-        where the mean drifted on to it), for a hold's ``mean`` and ``stderr`` in grid
-        units, its ``start`` and whether it is ``held`` (has its settle samples)."""
+                 now: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The cell (integer grid point, ``(..., 2)``), whether it is shown and whether it is
+        sure (``(...)`` each), and since when it is supported (the hold's start where it
+        appeared in the hold, ``now`` where the mean drifted on to it), for a hold's ``mean``
+        and ``stderr`` in grid units, its ``start`` and whether it is ``held`` (has its
+        settle samples)."""
         g, se = np.asarray(mean, dtype=float), np.asarray(stderr, dtype=float)
         start = np.asarray(start, dtype=float)
         nearest = np.floor(g + 0.5).astype(int)
         reach, spread = 0.5 + self.margin, self.z * se
         if self.cell is None or self.cell.shape != nearest.shape:
-            self.cell, self.shown = nearest, np.zeros(nearest.shape[:-1], dtype=bool)
+            self.cell = nearest
+            self.shown, self.sure = (np.zeros(nearest.shape[:-1], dtype=bool) for _ in range(2))
             self.start, self.since = start.copy(), start.copy()
         held = np.asarray(held, dtype=bool)
         certain = held & (np.abs(g - nearest) + spread <= reach).all(axis=-1)
-        shown = self.shown & held & (start == self.start)        # a new hold hides the cell
+        mine = (nearest == self.cell).all(axis=-1)
+        # shown and sure in the hold that goes on; shown in a new hold (or one not sure yet)
+        kept = self.shown & self.sure & (start == self.start)
+        pending = self.shown & ~kept & (np.abs(g - self.cell) <= reach).all(axis=-1)
         beyond = (np.abs(g - self.cell) - spread > reach).any(axis=-1)
-        appear, switch = ~shown & certain, shown & beyond & certain
-        take = appear | switch
+        moved = kept & certain & beyond                # the mean, sure of it, drifted on
+        again = pending & certain                      # the new hold is certain: of it, or of another
+        appear = ~(kept | pending) & certain
+        take = moved | (again & ~mine) | appear
         self.cell = np.where(take[..., None], nearest, self.cell)
-        self.since = np.where(appear, start, np.where(switch, now, self.since))
-        self.shown, self.start = shown | appear, start.copy()
-        return self.cell.copy(), self.shown.copy(), self.since.copy()
+        self.since = np.where(appear | (again & ~mine), start, np.where(moved, now, self.since))
+        self.sure = kept | again | appear
+        self.shown, self.start = kept | pending | appear, start.copy()
+        return self.cell.copy(), self.shown.copy(), self.sure.copy(), self.since.copy()
 
 
 @dataclass
@@ -104,10 +124,11 @@ class Dwell:
         self.cell, self.done = None, False
 
     def __call__(self, cell: tuple[int, int] | None, now: float,
-                 since: float | None = None) -> tuple[float, bool]:
+                 since: float | None = None, sure: bool = True) -> tuple[float, bool]:
         """The dwell progress on ``cell`` at ``now`` (counted from ``since`` when the cell is
         new, default ``now``), and whether it is selected now (once).  ``None``: no cell is
-        shown, nothing dwells."""
+        shown, nothing dwells.  Not ``sure`` (:class:`CertainCells`: shown while a new hold
+        makes sure of it): the progress goes on, but the selection waits until it is sure."""
         if cell != self.cell:
             self.cell, self.since, self.done = cell, now if since is None else since, False
         if cell is None:
@@ -115,7 +136,7 @@ class Dwell:
         held = max(0.0, now - self.since)
         # frames 1/30 s apart add up to a hair short of a whole second
         progress = 1.0 if held + 1e-9 >= self.seconds else held / self.seconds
-        if progress >= 1.0 and not self.done:
+        if progress >= 1.0 and not self.done and sure:
             self.done = True
             return 1.0, True
         return progress, False
