@@ -451,17 +451,30 @@ def dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float]:
     return float(np.median(d)), float(np.percentile(d, 95))
 
 
-def held_dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float, float]:
+def held_dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float, np.ndarray]:
     """How far the shown point (the laser dot) is from where the arm points without the
     tracker's jitter while the hand holds still, from each arrival to the end of its hold
-    (cm: mean, p95, and the mean's standard error with each hold's mean as one sample)."""
+    (cm: mean, p95, and each hold's mean, so that two settings on the same lanes compare
+    hold by hold)."""
     hit, _ = hit_plane(*ray(method, "Right", lanes.true, lanes.true_hands))    # type: ignore[misc]
     hold = int(round(lanes.hold * lanes.rate))
     frames = np.array([np.arange(a, min(a + hold, lanes.frames)) for a in lanes.arrivals[1:]])
     # (holds, frames, lanes)
     d = np.linalg.norm(tr.xy[frames] * GRID.cell - hit[frames][..., :2], axis=-1) * 100
-    per = d.mean(axis=1).ravel()
-    return float(d.mean()), float(np.percentile(d, 95)), float(per.std(ddof=1) / math.sqrt(per.size))
+    return float(d.mean()), float(np.percentile(d, 95)), d.mean(axis=1).ravel()
+
+
+def within_one_se(per: dict, key) -> list:
+    """The keys of ``per`` (each a sample per hold, the same holds) whose mean differs from
+    the smallest mean's by at most one standard error of that paired difference."""
+    best = min(per, key=lambda k: per[k].mean())
+    out = []
+    for k, v in per.items():
+        diff = v - per[best]
+        se = diff.std(ddof=1) / math.sqrt(diff.size) if diff.size > 1 else 0.0
+        if diff.mean() <= se:
+            out.append(k)
+    return sorted(out, key=key)
 
 
 NOWHERE = (-10**6, -10**6)      # the cell sequence's mark for "no cell shown"
@@ -641,12 +654,11 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
         for show in CAMERA_SHOWS:
             tr = table_cells(lanes, method, config.filter, config.anchor, replace(hold, show=show))
             shows[show] = held_dot_error(lanes, method, tr)
-        # the one-standard-error rule: the most samples whose dot is within a standard error
-        # of the closest's
-        best_mean, best_se = min((m, se) for m, _, se in shows.values())
-        show = max((s for s, (m, _, _) in shows.items() if m <= best_mean + best_se),
-                   key=lambda s: hold.settle if s is None else s)
-        config = replace(config, hold=replace(hold, show=show))
+        # the one-standard-error rule: the most samples whose dot is as close as the closest's
+        # within a standard error of their difference, hold by hold
+        near = within_one_se({s: v[2] for s, v in shows.items()},
+                             key=lambda s: hold.settle if s is None else s)
+        config = replace(config, hold=replace(hold, show=near[-1]))
     return {"config": config, "dev": best[2], "tried": tried, "unheld": unheld[1], "dots": dots,
             "shows": shows}
 
@@ -911,7 +923,7 @@ def camera_notes(r: dict) -> list[str]:
     def shown(v: int | None) -> str:
         return "settle" if v is None else str(v)
 
-    shows = "; ".join(f"{shown(v)}: {m:.3f} ± {se:.3f} cm" for v, (m, _, se) in cam.get("shows", {}).items())
+    shows = "; ".join(f"{shown(v)}: {m:.3f} cm" for v, (m, _, _) in cam.get("shows", {}).items())
     hold = "none" if h is None else (f"CUSUM drift {h.drift:g}, threshold {h.threshold:g} noise deviations, "
                                      f"settle {h.settle} samples, noise from {h.memory} differences, "
                                      f"clip {h.clip:g}, the dot on the mean from {shown(h.show)} samples")
@@ -936,8 +948,9 @@ def camera_notes(r: dict) -> list[str]:
         f"{u.hysteresis:g}, dwell {u.dwell:g} s"
         + (f"; with certain cells the filter moves the dot alone, chosen by the dot's median distance on "
            f"dev (median / p95: {dots})" if dots else "")
-        + (f"; then the samples before the dot shows the hold's mean: the most within one standard error "
-           f"of the closest held dot on dev (its mean distance while the hand holds still: {shows})"
+        + (f"; then the samples before the dot shows the hold's mean: the most whose held dot on dev is "
+           f"as close as the closest's within one standard error of their difference, hold by hold (its "
+           f"mean distance from where the arm points while the hand holds still: {shows})"
            if shows else ""),
         "camera defaults (rosa.plugins.gesture.pointer.CAMERA_POINTING): "
         + ("the dev choice" if same else "NOT the dev choice: update them"),

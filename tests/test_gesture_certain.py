@@ -118,13 +118,13 @@ def test_certainty_without_the_steady_hold_is_refused_with_file_line_and_what_to
 
 
 def _hold_frames(cc: CertainCells, dwell: Dwell, frames: list[tuple], dt: float = 1 / RATE):
-    """(cell or None, sure, selected) a frame for (mean, stderr, start, held) frames."""
+    """(cell or None, sure, progress, selected) a frame for (mean, stderr, start, held) frames."""
     out = []
     for k, (mean, se, start, held) in enumerate(frames):
         cell, shown, sure, since = cc(np.array(mean, float), np.array([se, se]), np.array(start, float),
                                       np.array(held), k * dt)
         c = (int(cell[0]), int(cell[1])) if shown else None
-        out.append((c, bool(sure), dwell(c, k * dt, float(since) if shown else None, bool(sure))[1]))
+        out.append((c, bool(sure), *dwell(c, k * dt, float(since) if shown else None, bool(sure))))
     return out
 
 
@@ -135,24 +135,36 @@ def test_a_hold_started_again_on_the_same_cell_keeps_it_shown_and_selects_once_s
     first = [((5.1, 5.0), 0.05, 0.0, True)] * 10
     again = [((5.3, 4.9), 0.4, 0.7, False)] * 15 + [((5.2, 5.0), 0.08, 0.7, True)] * 3
     seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(1.0), first + again)
-    assert [c for c, _, _ in seen] == [(5, 5)] * len(seen)
-    assert [k for k, (_, _, sel) in enumerate(seen) if sel] == [25]     # the first sure frame after 1 s
-    assert not any(sure for _, sure, _ in seen[10:25])
+    assert [c for c, *_ in seen] == [(5, 5)] * len(seen)
+    assert [k for k, (*_, sel) in enumerate(seen) if sel] == [25]       # the first sure frame after 1 s
+    assert not any(sure for _, sure, *_ in seen[10:25])
+    # while it is not sure the frame does not narrow on, so it never looks selected
+    assert max(p for _, _, p, _ in seen[10:25]) == seen[9][2] < 1.0
+
+
+def test_a_cell_selected_before_its_hold_started_again_is_not_selected_twice():
+    first = [((5.0, 5.0), 0.05, 0.0, True)] * 20
+    again = [((5.2, 5.0), 0.4, 1.4, False)] * 5 + [((5.1, 5.0), 0.05, 1.4, True)] * 20
+    seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(1.0), first + again)
+    assert sum(sel for *_, sel in seen) == 1 and all(c == (5, 5) for c, *_ in seen)
 
 
 def test_a_hold_started_again_away_from_the_cell_hides_it_and_a_certain_neighbour_takes_over():
     first = [((5.0, 5.0), 0.05, 0.0, True)] * 5
     away = [((6.2, 5.0), 0.5, 0.4, False)] * 3                 # beyond the cell's reach: hidden
     seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(2.0), first + away)
-    assert [c for c, _, _ in seen] == [(5, 5)] * 5 + [None] * 3
-    # within reach but the new hold certain of the neighbour: the neighbour, from its hold's start
-    near = [((5.75, 5.0), 0.5, 0.4, False)] * 3 + [((5.75, 5.0), 0.01, 0.4, True)]
-    cc, dwell = CertainCells(0.3, 2.0), Dwell(2.0)
-    seen = _hold_frames(cc, dwell, first + near)
-    assert [c for c, _, _ in seen] == [(5, 5)] * 8 + [(6, 5)]
-    assert not any(sel for _, _, sel in seen)
-
-
+    assert [c for c, *_ in seen] == [(5, 5)] * 5 + [None] * 3
+    # kept while the new mean is within reach, hidden once it leaves it
+    drift = [((5.5, 5.0), 0.5, 0.4, False)] * 3 + [((5.9, 5.0), 0.5, 0.4, False)]
+    seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(2.0), first + drift)
+    assert [c for c, *_ in seen] == [(5, 5)] * 8 + [None]
+    # within reach but the new hold certain of the neighbour: the neighbour, its dwell from
+    # the new hold's start (0.4 s), not the first cell's
+    near = [((5.75, 5.0), 0.5, 0.4, False)] * 3 + [((5.75, 5.0), 0.01, 0.4, True)] * 10
+    seen = _hold_frames(CertainCells(0.3, 2.0), Dwell(0.5), first + near)
+    assert [c for c, *_ in seen] == [(5, 5)] * 8 + [(6, 5)] * 10
+    # the neighbour appears at 8 / 15 s, with 0.13 s of its dwell since 0.4 s; 0.5 s at 0.9 s
+    assert [k for k, (*_, sel) in enumerate(seen) if sel] == [14]
 def test_the_laser_dot_steadies_on_the_holds_mean_before_a_cell_may_be_certain():
     config = PointingConfig(filter=None, hysteresis=0.3, dwell=2.0, hold=HoldParams(settle=20, show=4),
                             certainty=2.0)
@@ -163,3 +175,20 @@ def test_the_laser_dot_steadies_on_the_holds_mean_before_a_cell_may_be_certain()
     # samples and more it moves by a fraction of that, while no cell shows before 20 samples
     assert np.median(steps[:3]) > 0.5 and steps[6:20].max() < np.median(steps[:3]) / 2
     assert all(a.cell is None for a in aims[:19])
+
+
+def test_after_a_pause_the_dwell_counts_again_from_the_pause_not_from_the_hold():
+    # the robot moves while the user keeps pointing: gesture input is paused (paper 5.8);
+    # when it ends, the cell is shown again but selected only after a whole dwell
+    rng = np.random.default_rng(5)
+    pointer, target = Pointer(CERTAIN, GRID), (20 * GRID.cell, 12 * GRID.cell, 0.0)
+    pose = ALICE.pointing(corrected_aim(ALICE, target, CERTAIN.ray, straight=0.97), straight=0.97)
+    selected = []
+    for k in range(int(8.0 * RATE)):
+        t = k / RATE
+        jitter = rng.normal(0.0, SD, (len(NAMES), 3))
+        aim = pointer.update({n: pose[n] + jitter[i] for i, n in enumerate(NAMES)}, RIGHT, t,
+                             paused=t < 4.0)
+        if aim is not None and aim.selected:
+            selected.append(t)
+    assert selected and selected[0] >= 4.0 + CERTAIN.dwell - 1e-9

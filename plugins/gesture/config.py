@@ -30,7 +30,8 @@
                                     # still (hold.py; max_rho 0: frames taken as independent)
         certainty: false            # or z: with hold, a cell is shown (and dwelt on) only once the
                                     # hold's mean lies in it, widened by hysteresis, by z standard
-                                    # errors; the dwell counts from the hold's start (spot.py)
+                                    # errors (and kept while a restarted hold's mean stays in it);
+                                    # the dwell counts from the hold's start (spot.py)
         hand_states: [finger]       # hand states that point (Kinect "lasso" is finger)
         extended: 0.9               # or, with no hand state, an arm this straight
         stop: {hold: 0.3, above: 0.1}   # both hands up; false: no stop gesture

@@ -159,7 +159,8 @@ class SteadyHold:
         return np.sqrt(self.levels[1] / self.n[..., None])
 
     def held(self) -> np.ndarray:
-        """Whether each element's output is a hold's mean (else the moving path's), ``(...)``."""
+        """Whether each element's hold has ``settle`` samples (a cell may be certain of its
+        mean), ``(...)``; its output is the mean from ``show`` samples."""
         if self.n is None:
             return np.zeros(0, dtype=bool)
         return self.n >= self.params.settle

@@ -18,7 +18,9 @@ two) keeps the filter, the cell and the dwell; a longer loss starts them again.
 With ``certainty`` (and a ``hold``) the cell is not the smoothed point's but the one the
 steady hold's mean is certain of (``spot.CertainCells``, ``certainty`` standard errors to
 either side inside the cell widened by ``hysteresis``): until then the aim has no cell (the
-laser-pointer dot alone), and the dwell counts from the hold's start.
+laser-pointer dot alone), and the dwell counts from the hold's start, or from the end of a
+pause if that came later.  A hold started again whose mean stays on the cell keeps it shown,
+selectable once the new hold is certain of it.
 """
 
 from __future__ import annotations
@@ -69,7 +71,7 @@ class Aim:
 
     side: str                     # "Left" or "Right"
     point: tuple[float, float, float]   # smoothed, table metres, on the table top
-    cell: tuple[int, int] | None  # None: no cell certain yet (the dot alone)
+    cell: tuple[int, int] | None  # None: no cell shown yet (the dot alone)
     dwell: float                  # 0..1
     selected: bool                # the dwell completed on this frame
 
@@ -99,6 +101,8 @@ class Pointer:
         self.shoulders: dict[str, np.ndarray] = {}      # this frame's smoothed shoulders
         self.side: str | None = None
         self.seen: float | None = None          # when it last pointed
+        self.pausing = False                    # the last frame was paused
+        self.resumed: float | None = None       # the first frame after a pause: no dwell counts before it
 
     def reset(self) -> None:
         if self.filter is not None:
@@ -170,6 +174,11 @@ class Pointer:
         cell, since, sure = self._cell(xy, now)
         if paused:
             self.dwell.reset()
+            self.pausing = True
             return Aim(side, (float(xy[0]), float(xy[1]), 0.0), cell, 0.0, False)
+        if self.pausing:
+            self.pausing, self.resumed = False, now
+        if since is not None and self.resumed is not None:
+            since = max(since, self.resumed)
         progress, selected = self.dwell(cell, now, since, sure)
         return Aim(side, (float(xy[0]), float(xy[1]), 0.0), cell, progress, selected)

@@ -14,11 +14,11 @@ near a border for its first samples.  So the cell is shown only once the hold's 
 certain enough to lie in it: its confidence region (``z`` standard errors to either side)
 inside the cell widened by ``margin``, as :class:`Cells`' hysteresis widens it.  A cell once
 shown changes only when the region lies wholly outside that widened cell and inside the
-next one's (the mean, sure of it, has drifted on), or when the hold ends and the next
-one's mean leaves the widened cell (the point moved: no cell until the next hold is
-certain).  A next hold whose mean stays in the widened cell keeps it shown, and it is
-selectable again once that hold is certain of it.  Until a cell is shown the
-laser-pointer dot alone follows the point.
+next one's (the mean, sure of it, has drifted on), or when the hold ends: a next hold whose
+mean stays in the widened cell keeps it shown, and it is *sure* (selectable) again once that
+hold is certain of it, or moves to another cell that hold is certain of; a next hold whose
+mean leaves the widened cell hides it (the point moved: no cell until a hold is certain).
+Until a cell is shown the laser-pointer dot alone follows the point.
 
 :class:`Dwell` (Figure 5): the frame narrows while the spot stays on one cell, and after
 ``seconds`` on it the cell is selected, once; another cell starts it again.  It counts from
@@ -97,7 +97,7 @@ class CertainCells:
         certain = held & (np.abs(g - nearest) + spread <= reach).all(axis=-1)
         mine = (nearest == self.cell).all(axis=-1)
         # shown and sure in the hold that goes on; shown in a new hold (or one not sure yet)
-        kept = self.shown & self.sure & (start == self.start)
+        kept = self.shown & self.sure & held & (start == self.start)
         pending = self.shown & ~kept & (np.abs(g - self.cell) <= reach).all(axis=-1)
         beyond = (np.abs(g - self.cell) - spread > reach).any(axis=-1)
         moved = kept & certain & beyond                # the mean, sure of it, drifted on
@@ -119,24 +119,30 @@ class Dwell:
     cell: tuple[int, int] | None = None
     since: float = 0.0
     done: bool = False
+    reached: float = 0.0          # the progress on the last frame the cell was sure
 
     def reset(self) -> None:
-        self.cell, self.done = None, False
+        self.cell, self.done, self.reached = None, False, 0.0
 
     def __call__(self, cell: tuple[int, int] | None, now: float,
                  since: float | None = None, sure: bool = True) -> tuple[float, bool]:
         """The dwell progress on ``cell`` at ``now`` (counted from ``since`` when the cell is
         new, default ``now``), and whether it is selected now (once).  ``None``: no cell is
         shown, nothing dwells.  Not ``sure`` (:class:`CertainCells`: shown while a new hold
-        makes sure of it): the progress goes on, but the selection waits until it is sure."""
+        makes sure of it): the time goes on counting, but the progress shown stays where it
+        was when the cell was last sure (the frame does not look selected when it is not),
+        and the selection waits until it is sure."""
         if cell != self.cell:
-            self.cell, self.since, self.done = cell, now if since is None else since, False
+            self.cell, self.since, self.done, self.reached = cell, now if since is None else since, False, 0.0
         if cell is None:
             return 0.0, False
         held = max(0.0, now - self.since)
         # frames 1/30 s apart add up to a hair short of a whole second
         progress = 1.0 if held + 1e-9 >= self.seconds else held / self.seconds
-        if progress >= 1.0 and not self.done and sure:
+        if not sure:
+            return min(progress, self.reached), False
+        self.reached = progress
+        if progress >= 1.0 and not self.done:
             self.done = True
             return 1.0, True
         return progress, False
