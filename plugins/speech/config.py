@@ -21,7 +21,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
             "denoise": 2.5, "nbest": 20, "decoder": {}, "adapted": {"fwdflatwbeam": 1e-40, "pip": 0.1},
             "model_dir": None, "beam": 5, "threads": 0},
     "nlu": {"min_confidence": 0.45},
-    "adapt": {"online": True, "every": 10, "min_confidence": 0.8},
+    "adapt": {"online": True, "every": 5, "min_confidence": 0.0},
     "tts": {"enabled": True, "voice": "en-us", "rate": 175, "pitch": 50, "word_gap": 0,
             "tail": 0.3, "output": "device"},
 }

@@ -14,7 +14,7 @@ Config (every key optional; defaults in :mod:`.config`)::
           # stt: {engine: whisper, model_dir: models/whisper-tiny.en}   # optional, see recognition/whisper.py
           tts: {voice: en-us, rate: 175, pitch: 50, output: device}
           voices: ~/.local/share/rosa/voices   # each user's voice adaptation (the default)
-          adapt: {online: true, every: 10, min_confidence: 0.8}
+          adapt: {online: true, every: 5, min_confidence: 0.0}
 
 On a simulated clock (scenarios, tests) the audio is processed in ``rosa_tick``, frame by frame
 as the clock passes, so every run is the same; on the wall clock a worker thread does it and
