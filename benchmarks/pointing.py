@@ -441,22 +441,27 @@ def table_cells(lanes: Lanes, method: str, params: OneEuroParams | None,
     return track(hit[..., :2], params, hold, lanes.dt).scaled(GRID.cell)
 
 
-def dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float]:
-    """How far the shown point (the laser dot) is from where the arm points without the
-    tracker's jitter, over each move and the half second after it (cm, median and p95)."""
+def aimed(lanes: Lanes, method: str) -> np.ndarray:
+    """Where the arm points on the table without the tracker's jitter, (frames, lanes, 3):
+    what the laser dot's errors (:func:`dot_error`, :func:`held_dot_error`) are measured from."""
     hit, _ = hit_plane(*ray(method, "Right", lanes.true, lanes.true_hands))    # type: ignore[misc]
+    return hit
+
+
+def dot_error(lanes: Lanes, hit: np.ndarray, tr: Track) -> tuple[float, float]:
+    """How far the shown point (the laser dot) is from where the arm points (``hit``, of
+    :func:`aimed`), over each move and the half second after it (cm, median and p95)."""
     move, after = (int(round(v * lanes.rate)) for v in (MOVE, 0.5))
     frames = np.concatenate([np.arange(a - move, a + after) for a in lanes.arrivals[1:]])
     d = np.linalg.norm(tr.xy[frames] * GRID.cell - hit[frames, :, :2], axis=-1) * 100
     return float(np.median(d)), float(np.percentile(d, 95))
 
 
-def held_dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float, np.ndarray]:
-    """How far the shown point (the laser dot) is from where the arm points without the
-    tracker's jitter while the hand holds still, from each arrival to the end of its hold
-    (cm: mean, p95, and each hold's mean, so that two settings on the same lanes compare
-    hold by hold)."""
-    hit, _ = hit_plane(*ray(method, "Right", lanes.true, lanes.true_hands))    # type: ignore[misc]
+def held_dot_error(lanes: Lanes, hit: np.ndarray, tr: Track) -> tuple[float, float, np.ndarray]:
+    """How far the shown point (the laser dot) is from where the arm points (``hit``, of
+    :func:`aimed`) while the hand holds still, from each arrival to the end of its hold (cm:
+    mean, p95, and each hold's mean, so that two settings on the same lanes compare hold by
+    hold)."""
     hold = int(round(lanes.hold * lanes.rate))
     frames = np.array([np.arange(a, min(a + hold, lanes.frames)) for a in lanes.arrivals[1:]])
     # (holds, frames, lanes)
@@ -464,7 +469,7 @@ def held_dot_error(lanes: Lanes, method: str, tr: Track) -> tuple[float, float, 
     return float(d.mean()), float(np.percentile(d, 95)), d.mean(axis=1).ravel()
 
 
-def within_one_se(per: dict, key) -> list:
+def within_one_se(per: dict) -> list:
     """The keys of ``per`` (each a sample per hold, the same holds) whose mean differs from
     the smallest mean's by at most one standard error of that paired difference."""
     best = min(per, key=lambda k: per[k].mean())
@@ -474,7 +479,7 @@ def within_one_se(per: dict, key) -> list:
         se = diff.std(ddof=1) / math.sqrt(diff.size) if diff.size > 1 else 0.0
         if diff.mean() <= se:
             out.append(k)
-    return sorted(out, key=key)
+    return out
 
 
 NOWHERE = (-10**6, -10**6)      # the cell sequence's mark for "no cell shown"
@@ -540,8 +545,9 @@ def run_table(lanes: Lanes, method: str, params: OneEuroParams | None, margin: f
     tr = table_cells(lanes, method, params, anchor, hold)
     out = score_table(lanes, tr, margin, dwell, certainty)
     if lanes.true is not None and lanes.rate != RATE:       # the camera's rows: the dot too
-        out["dot"] = dot_error(lanes, method, tr)
-        out["held dot"] = held_dot_error(lanes, method, tr)
+        hit = aimed(lanes, method)
+        out["dot"] = dot_error(lanes, hit, tr)
+        out["held dot"] = held_dot_error(lanes, hit, tr)
     return out
 
 
@@ -642,23 +648,23 @@ def choose_camera(lanes: Lanes, method: str) -> dict:
             key = camera_key(t, dwell)
             if key < best[0]:
                 best = (key, replace(unheld[1], hysteresis=margin, dwell=dwell, hold=hold, certainty=z), t)
-    config, dots = best[1], {}
+    config, dots, aim = best[1], {}, aimed(lanes, method)
     if config.certainty is not None:
         for params in (None, PointingConfig().filter, unheld[1].filter):
             tr = table_cells(lanes, method, params, config.anchor, config.hold)
-            dots[params] = dot_error(lanes, method, tr)
+            dots[params] = dot_error(lanes, aim, tr)
         config = replace(config, filter=min(dots, key=lambda f: dots[f]))
     shows = {}
     if config.hold is not None:
         hold = config.hold
         for show in CAMERA_SHOWS:
             tr = table_cells(lanes, method, config.filter, config.anchor, replace(hold, show=show))
-            shows[show] = held_dot_error(lanes, method, tr)
+            shows[show] = held_dot_error(lanes, aim, tr)
         # the one-standard-error rule: the most samples whose dot is as close as the closest's
         # within a standard error of their difference, hold by hold
-        near = within_one_se({s: v[2] for s, v in shows.items()},
-                             key=lambda s: hold.settle if s is None else s)
-        config = replace(config, hold=replace(hold, show=near[-1]))
+        near = within_one_se({s: v[2] for s, v in shows.items()})
+        show = max(near, key=lambda s: hold.settle if s is None else s)
+        config = replace(config, hold=replace(hold, show=show))
     return {"config": config, "dev": best[2], "tried": tried, "unheld": unheld[1], "dots": dots,
             "shows": shows}
 

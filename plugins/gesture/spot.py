@@ -98,8 +98,9 @@ class CertainCells:
         mine = (nearest == self.cell).all(axis=-1)
         # shown and sure in the hold that goes on; shown in a new hold (or one not sure yet)
         kept = self.shown & self.sure & held & (start == self.start)
-        pending = self.shown & ~kept & (np.abs(g - self.cell) <= reach).all(axis=-1)
-        beyond = (np.abs(g - self.cell) - spread > reach).any(axis=-1)
+        off = np.abs(g - self.cell)                    # the mean's distance from the shown cell
+        pending = self.shown & ~kept & (off <= reach).all(axis=-1)
+        beyond = (off - spread > reach).any(axis=-1)
         moved = kept & certain & beyond                # the mean, sure of it, drifted on
         again = pending & certain                      # the new hold is certain: of it, or of another
         appear = ~(kept | pending) & certain
